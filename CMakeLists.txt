@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.22)
+project(ladle VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(LADLE_WERROR "Treat warnings as errors" OFF)
+option(LADLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LADLE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LADLE_BUILD_TOOLS "Build ladle-mesh, ladle-solve and ladle-post" ON)
+
+# Every dependency comes from Debian's packages; nothing is downloaded at configure time.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(CGAL REQUIRED)
+find_package(assimp REQUIRED)
+
+# One INTERFACE target carries the language level and the warning policy.
+add_library(ladle_options INTERFACE)
+target_compile_features(ladle_options INTERFACE cxx_std_20)
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
+target_compile_options(ladle_options INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(LADLE_WERROR)
+  target_compile_options(ladle_options INTERFACE -Werror)
+endif()
+if(LADLE_SANITIZE)
+  target_compile_options(ladle_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(ladle_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(lib)
+if(LADLE_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(LADLE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

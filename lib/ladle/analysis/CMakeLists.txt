@@ -1,0 +1,1 @@
+# sources of ladle/analysis are added here

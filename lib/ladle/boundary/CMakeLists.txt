@@ -1,0 +1,1 @@
+# sources of ladle/boundary are added here

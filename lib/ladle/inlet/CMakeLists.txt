@@ -1,0 +1,1 @@
+# sources of ladle/inlet are added here

@@ -1,0 +1,1 @@
+# sources of ladle/integrate are added here

@@ -1,0 +1,1 @@
+target_sources(ladle_core PRIVATE case_config.cpp point_cloud.cpp)

@@ -1,0 +1,1 @@
+# sources of ladle/kernels are added here

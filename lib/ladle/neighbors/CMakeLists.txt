@@ -1,0 +1,1 @@
+# sources of ladle/neighbors are added here

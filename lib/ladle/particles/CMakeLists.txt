@@ -1,0 +1,1 @@
+# sources of ladle/particles are added here

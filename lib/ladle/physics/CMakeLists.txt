@@ -1,0 +1,1 @@
+# sources of ladle/physics are added here

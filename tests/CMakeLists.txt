@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: MIT
+# One GoogleTest executable per module, mirroring lib/ladle/<module>.
+# LADLE_REFDATA points at ../shared/refdata beside the checkout; LADLE_SOURCE_DIR at the repo.
+get_filename_component(LADLE_REFDATA "${CMAKE_SOURCE_DIR}/../shared/refdata" ABSOLUTE)
+
+function(ladle_test module)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(test_${module} ${T_SOURCES})
+  target_link_libraries(test_${module} PRIVATE ladle_core ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${module} PRIVATE
+    LADLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LADLE_REFDATA="${LADLE_REFDATA}"
+    LADLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module core io kernels neighbors physics boundary integrate geometry analysis validation tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+ladle_test(io SOURCES test_case_config.cpp test_point_cloud.cpp)

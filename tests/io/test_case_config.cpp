@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include "ladle/core/error.hpp"
+#include "ladle/io/case_config.hpp"
+
+using namespace ladle;
+
+namespace {
+const char* kMinimal = R"(
+[case]
+dimension = 2
+output = "out"
+[mold]
+file = "mold.stl"
+units = "mm"
+slice_normal = "z"
+slice_offset = 5
+[particles]
+dx = "1 mm"
+[solver]
+end_time = "0.43 s"
+[[gate]]
+centre = [0, -20, 5]
+normal = [0, 1, 0]
+width = 10
+length = "10 mm"
+velocity = "2.1 m/s"
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_case(text, "case.toml", "/base");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CaseConfig, ReadsUnitsAndDefaults) {
+  CaseConfig c = parse_case(kMinimal, "case.toml", "/base");
+  EXPECT_EQ(c.dimension, 2);
+  EXPECT_DOUBLE_EQ(c.dx, 1e-3);
+  EXPECT_DOUBLE_EQ(c.slice->offset, 5e-3);
+  EXPECT_DOUBLE_EQ(c.end_time, 0.43);
+  EXPECT_EQ(c.mold_file, std::filesystem::path("/base/mold.stl"));
+  ASSERT_EQ(c.gates.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.gates[0].width, 0.01);
+  EXPECT_DOUBLE_EQ(c.gates[0].centre.y(), -0.02);
+  EXPECT_DOUBLE_EQ(c.gates[0].schedule.speed(0.1, 1.0), 2.1);
+  EXPECT_DOUBLE_EQ(c.h(), 1.3e-3);
+}
+
+TEST(CaseConfig, UnknownKeyIsNamed) {
+  std::string text = std::string(kMinimal) + "\n[fluid]\ndensty = 1000\n";
+  EXPECT_EQ(error_of(text), "case.toml: fluid.densty (line 22): unknown key");
+}
+
+TEST(CaseConfig, ImpossibleValuesAreNamed) {
+  std::string bad = kMinimal;
+  bad.replace(bad.find("\"1 mm\""), 6, "-1");
+  EXPECT_NE(error_of(bad).find("particles.dx"), std::string::npos);
+  EXPECT_NE(error_of(bad).find("must be positive"), std::string::npos);
+  std::string unit = kMinimal;
+  unit.replace(unit.find("\"1 mm\""), 6, "\"1 parsec\"");
+  EXPECT_NE(error_of(unit).find("unknown unit 'parsec'"), std::string::npos);
+  std::string nogate = kMinimal;
+  nogate.replace(nogate.find("velocity = \"2.1 m/s\""), 20, "velocity = 0");
+  EXPECT_NE(error_of(nogate).find("gate[0].velocity"), std::string::npos);
+}
+
+TEST(CaseConfig, MissingRequiredKey) {
+  std::string text = kMinimal;
+  text.replace(text.find("end_time"), 8, "end_tim_");
+  std::string e = error_of(text);
+  EXPECT_NE(e.find("end_time"), std::string::npos) << e;
+}
+
+TEST(CaseConfig, ScheduleTableIsPiecewiseLinear) {
+  FlowSchedule s;
+  s.kind = ScheduleKind::Table;
+  s.table = {{0.0, 0.0}, {1.0, 1.0}, {2.0, 1.0}};
+  EXPECT_DOUBLE_EQ(s.speed(0.5, 1), 0.5);
+  EXPECT_DOUBLE_EQ(s.distance(1.0, 1), 0.5);
+  EXPECT_DOUBLE_EQ(s.distance(3.0, 1), 2.5);
+}
+
+TEST(CaseConfig, ResolvedCaseReadsBack) {
+  CaseConfig c = parse_case(kMinimal, "case.toml", "/base");
+  CaseConfig r = parse_case(resolved_case_toml(c), "resolved.toml", "/");
+  EXPECT_DOUBLE_EQ(r.dx, c.dx);
+  EXPECT_DOUBLE_EQ(r.gates[0].width, c.gates[0].width);
+  EXPECT_DOUBLE_EQ(r.slice->offset, c.slice->offset);
+  EXPECT_EQ(r.mold_file, c.mold_file);
+}

@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+foreach(tool ladle-mesh ladle-solve ladle-post)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
+    add_subdirectory(${tool})
+  endif()
+endforeach()
