@@ -1,1 +1,1 @@
-# sources of ladle/neighbors are added here
+target_sources(ladle_core PRIVATE cell_grid.cpp)

@@ -1,1 +1,1 @@
-# sources of ladle/particles are added here
+target_sources(ladle_core PRIVATE particle_store.cpp)

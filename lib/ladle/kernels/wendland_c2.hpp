@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Wendland C2 kernel (Wendland 1995; normalisation as in Dehnen & Aly 2012, support 2h):
+///   W(q) = alpha_d (1 - q/2)^4 (2q + 1), 0 <= q < 2, with alpha_d = 7/(4 pi h^2) in 2D and
+///   21/(16 pi h^3) in 3D. An option beside the seed paper's cubic spline (no pairing instability).
+#include <cmath>
+#include <numbers>
+
+namespace ladle {
+
+struct WendlandC2 {
+  double h = 1.0;
+  double alpha = 1.0;
+  double inv_h = 1.0;
+
+  WendlandC2(double smoothing_length, int dimension)
+      : h(smoothing_length),
+        alpha(dimension == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h) : 21.0 / (16.0 * std::numbers::pi * h * h * h)),
+        inv_h(1.0 / smoothing_length) {}
+
+  double support() const { return 2.0 * h; }
+
+  double w(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return alpha * t * t * t * t * (2.0 * q + 1.0);
+  }
+
+  /// (dW/dr) / r = alpha * (-5 q (1 - q/2)^3) / (h r) = -5 alpha (1 - q/2)^3 / h^2.
+  double grad_factor(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * alpha * t * t * t * inv_h * inv_h;
+  }
+};
+
+}  // namespace ladle

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/neighbors/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ladle {
+
+void CellGrid::configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis) {
+  dimension_ = dimension;
+  periodic_axis_ = periodic_axis;
+  lo_ = lo;
+  cell_size_ = cell_size;
+  for (int a = 0; a < 3; ++a) {
+    if (a >= dimension) {
+      dims_[static_cast<size_t>(a)] = 1;
+      continue;
+    }
+    double extent = hi[a] - lo[a];
+    if (a == periodic_axis) {
+      // The period must hold a whole number of cells, each at least the support.
+      int n = std::max(1, int(std::floor(extent / cell_size)));
+      if (n < 3) throw std::invalid_argument("periodic length shorter than three kernel supports");
+      dims_[static_cast<size_t>(a)] = n;
+      period_ = extent;
+    } else {
+      dims_[static_cast<size_t>(a)] = std::max(1, int(std::ceil(extent / cell_size)));
+    }
+  }
+  if (periodic_axis >= 0) cell_size_ = cell_size;  // other axes keep the support size
+  inv_cell_ = 1.0 / cell_size_;
+  start_.assign(static_cast<size_t>(n_cells()) + 1, 0);
+}
+
+std::array<int, 3> CellGrid::coords_of(const Vec3& p) const {
+  std::array<int, 3> c{0, 0, 0};
+  for (int a = 0; a < dimension_; ++a) {
+    double s = (p[a] - lo_[a]) * inv_cell_;
+    if (a == periodic_axis_) s = (p[a] - lo_[a]) * (dims_[static_cast<size_t>(a)] / period_);
+    int i = int(std::floor(s));
+    c[static_cast<size_t>(a)] = std::clamp(i, 0, dims_[static_cast<size_t>(a)] - 1);
+  }
+  return c;
+}
+
+int CellGrid::cell_of(const Vec3& p) const {
+  auto c = coords_of(p);
+  return cell_index(c[0], c[1], c[2]);
+}
+
+void CellGrid::build(const std::vector<Vec3>& positions) {
+  const size_t n = positions.size();
+  const size_t nc = static_cast<size_t>(n_cells());
+  cell_of_particle_.resize(n);
+  start_.assign(nc + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    int c = cell_of(positions[i]);
+    cell_of_particle_[i] = c;
+    ++start_[static_cast<size_t>(c) + 1];
+  }
+  for (size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
+  order_.resize(n);
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (size_t i = 0; i < n; ++i) order_[fill_[static_cast<size_t>(cell_of_particle_[i])]++] = static_cast<std::uint32_t>(i);
+}
+
+}  // namespace ladle

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Cell-linked list (section 2.5 of the seed paper): square/cubic cells of the kernel's support
+/// size (2h for Eq. (3)), filled by a counting sort. Neighbours of a point are searched in the
+/// 3^d cells around it, visited in memory order. Only cells that hold particles cost anything:
+/// the fluid grid holds fluid only, so the cost follows the fluid, not the mold's size.
+///
+/// A periodic axis wraps cells and displacements (minimum image).
+#include <cstdint>
+#include <vector>
+
+#include "ladle/core/types.hpp"
+
+namespace ladle {
+
+class CellGrid {
+ public:
+  /// Cells of size `cell_size` covering [lo, hi] (run coordinates); `dimension` 2 or 3.
+  /// `periodic_axis` (-1 none) wraps with period hi - lo along that axis.
+  void configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis = -1);
+
+  /// Counting sort of `positions` into cells. Afterwards `order()` lists particle indices
+  /// cell by cell; `cell_begin(c)`..`cell_end(c)` index into it. Points outside the box are
+  /// clamped into the border cells (they still find their neighbours).
+  void build(const std::vector<Vec3>& positions);
+
+  int cell_of(const Vec3& p) const;
+  std::array<int, 3> coords_of(const Vec3& p) const;
+  int cell_index(int i, int j, int k) const { return (k * dims_[1] + j) * dims_[0] + i; }
+  const std::array<int, 3>& dims() const { return dims_; }
+  int n_cells() const { return dims_[0] * dims_[1] * dims_[2]; }
+  std::uint32_t cell_begin(int c) const { return start_[static_cast<size_t>(c)]; }
+  std::uint32_t cell_end(int c) const { return start_[static_cast<size_t>(c) + 1]; }
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  double cell_size() const { return cell_size_; }
+  int periodic_axis() const { return periodic_axis_; }
+  double period() const { return period_; }
+
+  /// Applies the minimum-image convention to a displacement along the periodic axis.
+  void wrap_displacement(Vec3& d) const {
+    if (periodic_axis_ < 0) return;
+    double& x = d[periodic_axis_];
+    if (x > 0.5 * period_) x -= period_;
+    else if (x < -0.5 * period_) x += period_;
+  }
+  /// Wraps a position into the periodic box.
+  void wrap_position(Vec3& p) const {
+    if (periodic_axis_ < 0) return;
+    double& x = p[periodic_axis_];
+    const double lo = lo_[periodic_axis_];
+    while (x < lo) x += period_;
+    while (x >= lo + period_) x -= period_;
+  }
+
+  /// Calls f(cell) for each cell in the 3^d stencil around `p`, in memory order.
+  template <class F>
+  void for_each_stencil_cell(const Vec3& p, F&& f) const {
+    const auto c = coords_of(p);
+    const int kz0 = dimension_ == 3 ? -1 : 0, kz1 = dimension_ == 3 ? 1 : 0;
+    for (int dk = kz0; dk <= kz1; ++dk) {
+      int k = c[2] + dk;
+      if (!wrap(k, 2)) continue;
+      for (int dj = -1; dj <= 1; ++dj) {
+        int j = c[1] + dj;
+        if (!wrap(j, 1)) continue;
+        for (int di = -1; di <= 1; ++di) {
+          int i = c[0] + di;
+          if (!wrap(i, 0)) continue;
+          f(cell_index(i, j, k));
+        }
+      }
+    }
+  }
+
+  /// Calls f(j) for every particle j in the stencil of `p` (candidates: test the distance).
+  template <class F>
+  void for_each_candidate(const Vec3& p, F&& f) const {
+    for_each_stencil_cell(p, [&](int cell) {
+      for (std::uint32_t s = start_[static_cast<size_t>(cell)], e = start_[static_cast<size_t>(cell) + 1]; s < e; ++s)
+        f(order_[s]);
+    });
+  }
+
+ private:
+  bool wrap(int& i, int axis) const {
+    if (i >= 0 && i < dims_[static_cast<size_t>(axis)]) return true;
+    if (axis != periodic_axis_) return false;
+    // With fewer than 3 cells the stencil would visit a cell twice; configure() prevents it.
+    i = (i + dims_[static_cast<size_t>(axis)]) % dims_[static_cast<size_t>(axis)];
+    return true;
+  }
+
+  Vec3 lo_ = Vec3::Zero();
+  double cell_size_ = 1.0;
+  double inv_cell_ = 1.0;
+  int dimension_ = 3;
+  int periodic_axis_ = -1;
+  double period_ = 0.0;
+  std::array<int, 3> dims_ = {1, 1, 1};
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> order_;
+  std::vector<int> cell_of_particle_;
+  std::vector<std::uint32_t> fill_;  ///< scratch of build(), kept to avoid per-step allocation
+};
+
+}  // namespace ladle

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Particle data as structures of arrays, one per role of the composite boundary method.
+///
+/// FluidParticles  real SPH particles; they move, and are reordered by cell every step so that
+///                 neighbours are near in memory. `id` is stable across reorders.
+/// GhostParticles  Type II (section 2.3): fixed positions inside the mold; density, pressure
+///                 and velocity are refreshed each step from their detecting points, Eqs. (13)-(15).
+/// WallParticles   Type I: fixed on the mold surface, they only exert Eq. (16).
+/// InletParticles  four layers per gate moving at the gate velocity (section 2.4).
+///
+/// Each solver phase is a loop over an index range of one of these arrays that reads neighbours
+/// through a CellGrid, so a subdomain with halo particles or a GPU kernel can run it unchanged.
+#include <cstdint>
+#include <vector>
+
+#include "ladle/core/types.hpp"
+
+namespace ladle {
+
+struct FluidParticles {
+  std::vector<Vec3> x;         ///< m, position at integer time n
+  std::vector<Vec3> v;         ///< m/s, velocity at time n (predicted, then corrected)
+  std::vector<Vec3> v_half;    ///< m/s, leapfrog half-step velocity n - 1/2
+  std::vector<Vec3> a;         ///< m/s2, acceleration at time n
+  std::vector<Vec3> a_prev;    ///< m/s2, acceleration of the previous step (predictor)
+  std::vector<Real> rho;       ///< kg/m3 at time n
+  std::vector<Real> rho_half;  ///< kg/m3 at n - 1/2
+  std::vector<Real> drho;      ///< kg/m3/s, continuity Eq. (6)
+  std::vector<Real> drho_prev;
+  std::vector<Real> p;         ///< Pa, Eq. (11)
+  std::vector<Real> m;         ///< kg
+  std::vector<std::array<Real, 6>> strain;  ///< shear strain rate eps^{ab} (xx yy zz xy xz yz), 1/s
+  std::vector<std::int64_t> id;
+
+  size_t size() const { return x.size(); }
+  void resize(size_t n);
+  /// Appends one particle at rest state values; returns its index.
+  size_t push(const Vec3& pos, const Vec3& vel, Real density, Real mass, std::int64_t pid);
+  /// Removes particle i by moving the last one into its place.
+  void swap_remove(size_t i);
+  /// Reorders every field: new[k] = old[order[k]].
+  void permute(const std::vector<std::uint32_t>& order);
+
+ private:
+  std::vector<Vec3> scratch_vec_;
+  std::vector<Real> scratch_real_;
+};
+
+struct GhostParticles {
+  std::vector<Vec3> x;                ///< m, fixed
+  std::vector<Vec3> detecting_point;  ///< m, A' of Fig. 2, fixed
+  std::vector<Vec3> normal;           ///< unit, from the ghost towards A' (into the fluid)
+  std::vector<Vec3> v;                ///< m/s, mirrored Shepard velocity
+  std::vector<Real> rho, p, m;        ///< refreshed each step; m = rho * volume
+  std::vector<std::array<Real, 6>> strain;
+  std::vector<std::uint8_t> active;   ///< 1 where fluid lies near the detecting point this step
+  Real volume = 0.0;                  ///< dx^d
+  size_t size() const { return x.size(); }
+};
+
+struct WallParticles {
+  std::vector<Vec3> x;       ///< m, on the mold surface
+  std::vector<Vec3> normal;  ///< unit, into the cavity
+  std::vector<Real> measure; ///< m2 (3D) or m (2D) of surface each stands for
+  size_t size() const { return x.size(); }
+};
+
+struct InletParticles {
+  std::vector<Vec3> x;
+  std::vector<Vec3> v;
+  std::vector<int> gate;   ///< index into the case's gates
+  std::vector<int> layer;  ///< 0 = front
+  size_t size() const { return x.size(); }
+};
+
+}  // namespace ladle

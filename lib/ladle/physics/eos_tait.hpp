@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Tait equation of state, Eq. (11) of the seed paper: p = p0 [ (rho / rho0)^gamma - 1 ],
+/// gamma = 7, p0 = rho0 c^2 / gamma, so that c is the sound speed at rho0 (Monaghan 1994).
+#include <cmath>
+
+namespace ladle {
+
+struct TaitEos {
+  double rho0 = 1000.0;
+  double c0 = 40.0;
+  double gamma = 7.0;
+  double p0 = 1000.0 * 40.0 * 40.0 / 7.0;
+
+  TaitEos(double reference_density, double sound_speed)
+      : rho0(reference_density), c0(sound_speed), p0(reference_density * sound_speed * sound_speed / 7.0) {}
+
+  double pressure(double rho) const {
+    const double r = rho / rho0;
+    const double r2 = r * r;
+    const double r7 = r2 * r2 * r2 * r;  // gamma = 7 without std::pow in the hot loop
+    return p0 * (r7 - 1.0);
+  }
+  /// Inverse: the density at which the pressure is p.
+  double density(double p) const { return rho0 * std::pow(1.0 + p / p0, 1.0 / gamma); }
+  /// Local sound speed c = sqrt(dp/drho) = c0 (rho/rho0)^((gamma-1)/2).
+  double sound_speed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+};
+
+}  // namespace ladle
