@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/analysis/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+
+#include "ladle/analysis/plot.hpp"
+#include "ladle/analysis/raster.hpp"
+
+namespace ladle::analysis {
+namespace {
+
+const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                          "#bcbd22", "#17becf"};
+
+std::string f(const char* spec, double v) {
+  if (!std::isfinite(v)) return "&ndash;";
+  char b[64];
+  std::snprintf(b, sizeof b, spec, v);
+  return b;
+}
+
+const char* kStyle = R"(<style>
+body{font-family:sans-serif;margin:24px;max-width:1200px;color:#222}
+h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:2em}
+table{border-collapse:collapse;margin:8px 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}
+th{background:#f2f2f2}td.l,th.l{text-align:left}figure{display:inline-block;margin:8px;vertical-align:top}
+figcaption{font-size:.85em;color:#444;max-width:600px}.warn{color:#b00;font-weight:bold}.note{color:#555;font-size:.9em}
+.swatch{display:inline-block;width:12px;height:12px;border:1px solid #888;vertical-align:middle;margin:0 4px 0 12px}
+</style>
+)";
+
+struct Units {
+  double scale;
+  const char* name;
+};
+Units vol_units(int dim) { return dim == 2 ? Units{1e6, "mm&sup2;"} : Units{1e9, "mm&sup3;"}; }
+
+std::string centroid_mm(const Vec3& c, int dim) {
+  std::string s = "(" + f("%.2f", c.x() * 1e3) + ", " + f("%.2f", c.y() * 1e3);
+  if (dim == 3) s += ", " + f("%.2f", c.z() * 1e3);
+  return s + ")";
+}
+
+std::string img(const Picture& p, int width_hint = 0) {
+  std::ostringstream o;
+  o << "<figure><img id=\"" << html_escape(p.id) << "\" alt=\"" << html_escape(p.caption) << "\" src=\""
+    << png_data_uri(p.png) << "\"" << (width_hint ? " style=\"max-width:" + std::to_string(width_hint) + "px\"" : "")
+    << "><figcaption>" << html_escape(p.caption) << "</figcaption></figure>\n";
+  return o.str();
+}
+
+std::string fill_time_text(const RunAnalysis& r) {
+  return r.time_filled >= 0 ? f("%.4g s", r.time_filled) : std::string("not reached");
+}
+
+}  // namespace
+
+std::string render_report_html(const RunAnalysis& r) {
+  const Units vu = vol_units(r.dimension);
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"ladle_format_version\" content=\""
+    << kFormatVersion << "\">\n<title>Ladle fill report: " << html_escape(r.case_name) << "</title>\n"
+    << kStyle << "</head>\n<body>\n";
+  o << "<h1 id=\"title\">Fill report: " << html_escape(r.case_name) << "</h1>\n";
+  o << "<p class=\"note\">Ladle post-processing, format version " << kFormatVersion
+    << ". Air is dry cavity cells (SPH colour function &le; 0.5 on a grid of " << f("%.3g", r.mask.spacing * 1e3)
+    << " mm cells); entrapped pores are dry regions not connected to a vent.</p>\n";
+
+  // Inputs.
+  o << "<h2>Inputs</h2>\n<table id=\"table-inputs\">\n";
+  auto row = [&](const std::string& k, const std::string& v) {
+    o << "<tr><th class=\"l\">" << k << "</th><td class=\"l\">" << v << "</td></tr>\n";
+  };
+  row("Case file", html_escape(r.case_file));
+  row("Mold", html_escape(r.mold_file));
+  row("Run", html_escape(r.run_dir));
+  row("Dimension", std::to_string(r.dimension) + "D");
+  row("Particle spacing dx", f("%.4g mm", r.dx * 1e3));
+  row("Smoothing length h", f("%.4g mm", r.h * 1e3));
+  row("Reference density", f("%.6g kg/m&sup3;", r.rho0));
+  row("Analysis grid", std::to_string(r.mask.cells[0]) + " &times; " + std::to_string(r.mask.cells[1]) +
+                           (r.dimension == 3 ? " &times; " + std::to_string(r.mask.cells[2]) : std::string()) +
+                           " cells of " + f("%.4g mm", r.mask.spacing * 1e3));
+  row("Cavity volume", f("%.6g ", r.mask.cavity_volume() * vu.scale) + vu.name);
+  row("Snapshots", std::to_string(r.times.size()) +
+                       (r.times.empty() ? std::string() : ", t = " + f("%.4g", r.times.front()) + " to " + f("%.4g s", r.times.back())));
+  row("Vents", std::to_string(r.vents));
+  std::string gates;
+  for (const auto& g : r.gate_names) gates += (gates.empty() ? "" : ", ") + html_escape(g);
+  row("Gates", gates.empty() ? "none" : gates);
+  row("Critical gate velocity", f("%.3g m/s", r.critical_gate_velocity));
+  row("Resolution limit", "air regions under " + std::to_string(r.min_pore_cells) + " cells (" +
+                              f("%.4g ", r.resolution_volume * vu.scale) + vu.name + " = (2 dx)<sup>" +
+                              std::to_string(r.dimension) + "</sup>) are below resolution: counted, not reported as pores");
+  o << "</table>\n";
+
+  // Summary.
+  const auto trapped = r.trapped();
+  o << "<h2>Summary</h2>\n<table id=\"table-summary\">\n";
+  row("Final fill fraction", f("%.4f", r.final_fill()) + " (mass check " +
+                                 f("%.4f", r.fill.empty() ? 0.0 : r.fill.back().mass_fraction) + ")");
+  row("Fill time", fill_time_text(r) + " (fill fraction &ge; " + f("%.3g", r.fill_threshold) + ")");
+  row("Trapped pores at the end", std::to_string(trapped.size()) + ", total " + f("%.4g ", r.trapped_volume() * vu.scale) + vu.name);
+  row("Below-resolution air at the end", std::to_string(r.fill.empty() ? 0 : r.fill.back().below_resolution) + " region(s)");
+  for (const auto& g : r.gates) {
+    const double m = g.max_speed();
+    const bool over = std::isfinite(m) && m > r.critical_gate_velocity;
+    row("Gate " + html_escape(g.name), "max normal speed " + f("%.3g m/s", m) +
+                                           (over ? " <span class=\"warn\">exceeds the critical velocity for " +
+                                                       f("%.3g s", g.time_above(r.times, r.critical_gate_velocity)) + "</span>"
+                                                 : std::string(" (below critical)")));
+  }
+  o << "</table>\n";
+
+  // Plots.
+  o << "<h2>Fill fraction</h2>\n";
+  {
+    PlotSpec p;
+    p.id = "plot-fill";
+    p.title = "Fill fraction over time";
+    p.x_label = "time (s)";
+    p.y_label = "fill fraction";
+    p.y_min = 0.0;
+    p.y_max = 1.0;
+    PlotSeries wet{"wet cells / cavity", {}, {}, kPalette[0], false};
+    PlotSeries mass{"fluid mass / rho0 / cavity", {}, {}, kPalette[1], true};
+    for (const auto& row2 : r.fill) {
+      wet.x.push_back(row2.time), wet.y.push_back(row2.wet_fraction);
+      mass.x.push_back(row2.time), mass.y.push_back(row2.mass_fraction);
+    }
+    p.series = {wet, mass};
+    p.reference_y = r.fill_threshold;
+    p.reference_label = "filled";
+    o << svg_line_plot(p);
+  }
+  o << "<h2>Pore volume over time</h2>\n";
+  {
+    PlotSpec p;
+    p.id = "plot-pores";
+    p.title = "Entrapped air pores";
+    p.x_label = "time (s)";
+    p.y_label = std::string("volume (") + (r.dimension == 2 ? "mm2" : "mm3") + ")";
+    p.y_min = 0.0;
+    int k = 0;
+    PlotSeries total{"all pores", {}, {}, "#000000", true};
+    for (const auto& row2 : r.fill) total.x.push_back(row2.time), total.y.push_back(row2.pore_volume * vu.scale);
+    p.series.push_back(total);
+    for (const auto& tp : r.tracker.pores()) {
+      if (k >= 9) break;
+      PlotSeries s{"pore " + std::to_string(tp.id), {}, {}, kPalette[k++ % 10], false};
+      for (const auto& h : tp.history) s.x.push_back(h.time), s.y.push_back(h.region.volume * vu.scale);
+      p.series.push_back(s);
+    }
+    o << svg_line_plot(p);
+    if (r.tracker.pores().size() > 9) o << "<p class=\"note\">The plot shows the first 9 pores; the table lists all.</p>\n";
+  }
+  if (!r.gates.empty()) {
+    o << "<h2>Gate velocity</h2>\n";
+    PlotSpec p;
+    p.id = "plot-gates";
+    p.title = "Mean normal speed just inside each gate";
+    p.x_label = "time (s)";
+    p.y_label = "speed (m/s)";
+    p.y_min = 0.0;
+    int k = 0;
+    for (const auto& g : r.gates) p.series.push_back({g.name, r.times, g.speed, kPalette[k++ % 10], false});
+    p.reference_y = r.critical_gate_velocity;
+    p.reference_label = "critical";
+    o << svg_line_plot(p);
+  }
+
+  // Pictures.
+  o << "<h2>The fill</h2>\n<p class=\"note\">Legend:<span class=\"swatch\" style=\"background:#2d6ec8\"></span>metal"
+       "<span class=\"swatch\" style=\"background:#ebebeb\"></span>vented air"
+       "<span class=\"swatch\" style=\"background:#e62828\"></span>entrapped pore (P = id)"
+       "<span class=\"swatch\" style=\"background:#ffa500\"></span>below resolution"
+       "<span class=\"swatch\" style=\"background:#6e6e6e\"></span>mold"
+    << (r.dimension == 3 ? ". 3D: mid-plane slices normal to z, y and x." : "") << "</p>\n";
+  for (const auto& pic : r.pictures) o << img(pic);
+  o << "<h2>Fill time and last-to-fill regions</h2>\n" << img(r.fill_time_picture);
+  o << "<p class=\"note\">Last to fill: the latest " << f("%.3g", 100 * r.late_fraction)
+    << " % of the cavity volume (never-wet cells count as latest). These are where vents and overflows belong.</p>\n";
+  o << "<table id=\"table-late\"><tr><th>region</th><th>volume (" << vu.name << ")</th><th>centroid (mm)</th>"
+       "<th>earliest fill time (s)</th><th>never-wet cells</th></tr>\n";
+  for (size_t k = 0; k < r.late.size() && k < 20; ++k) {
+    const auto& g = r.late[k];
+    o << "<tr><td>L" << k + 1 << "</td><td>" << f("%.4g", g.volume * vu.scale) << "</td><td>"
+      << centroid_mm(g.centroid, r.dimension) << "</td><td>" << f("%.4g", g.earliest_time) << "</td><td>"
+      << g.never_filled_cells << "</td></tr>\n";
+  }
+  o << "</table>\n";
+
+  // Pore table.
+  o << "<h2>Pores</h2>\n<table id=\"table-pores\"><tr><th>id</th><th class=\"l\">status</th><th>born (s)</th>"
+       "<th>ended (s)</th><th class=\"l\">history</th><th>max volume ("
+    << vu.name << ")</th><th>last volume (" << vu.name << ")</th><th>eq. diameter (mm)</th><th>centroid (mm)</th></tr>\n";
+  for (const auto& p : r.tracker.pores()) {
+    std::string hist;
+    if (p.split_from >= 0) hist += "split from " + std::to_string(p.split_from) + "; ";
+    if (!p.merged_from.empty()) {
+      hist += "absorbed";
+      for (int m : p.merged_from) hist += " " + std::to_string(m);
+      hist += "; ";
+    }
+    if (p.merged_into >= 0) hist += "merged into " + std::to_string(p.merged_into) + "; ";
+    const std::string status = p.open ? "<span class=\"warn\">trapped</span>" : html_escape(p.closure);
+    o << "<tr><td>" << p.id << "</td><td class=\"l\">" << status << "</td><td>" << f("%.4g", p.birth_time) << "</td><td>"
+      << (p.end_time >= 0 ? f("%.4g", p.end_time) : std::string("&ndash;")) << "</td><td class=\"l\">" << hist
+      << "</td><td>" << f("%.4g", p.max_volume * vu.scale) << "</td><td>" << f("%.4g", p.last().region.volume * vu.scale)
+      << "</td><td>" << f("%.3g", p.last().equivalent_diameter * 1e3) << "</td><td>"
+      << centroid_mm(p.last().region.centroid, r.dimension) << "</td></tr>\n";
+  }
+  o << "</table>\n";
+  if (r.tracker.pores().empty()) o << "<p>No entrapped air pore at any snapshot.</p>\n";
+  o << "</body>\n</html>\n";
+  return o.str();
+}
+
+std::vector<size_t> rank_runs(const std::vector<RunAnalysis>& runs) {
+  std::vector<size_t> idx(runs.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  auto ft = [&](size_t i) { return runs[i].time_filled >= 0 ? runs[i].time_filled : 1e300; };
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
+    const double tol = 0.5 * std::max(runs[a].mask.cell_volume(), runs[b].mask.cell_volume());
+    const double va = runs[a].trapped_volume(), vb = runs[b].trapped_volume();
+    if (std::abs(va - vb) > tol) return va < vb;
+    if (ft(a) != ft(b)) return ft(a) < ft(b);
+    return runs[a].gate_excess() < runs[b].gate_excess();
+  });
+  return idx;
+}
+
+std::string compare_csv(const std::vector<RunAnalysis>& runs) {
+  std::ostringstream o;
+  o << "# ladle_format_version " << kFormatVersion << "\n";
+  o << "rank,case,case_file,trapped_pores,trapped_volume_si,fill_time_s,final_fill_fraction,max_gate_speed_m_per_s,"
+       "gate_velocity_excess_m_per_s\n";
+  const auto idx = rank_runs(runs);
+  for (size_t k = 0; k < idx.size(); ++k) {
+    const auto& r = runs[idx[k]];
+    double m = 0;
+    for (const auto& g : r.gates)
+      if (std::isfinite(g.max_speed())) m = std::max(m, g.max_speed());
+    char b[256];
+    std::snprintf(b, sizeof b, ",%zu,%.9g,%s,%.6f,%.6g,%.6g\n", r.trapped().size(), r.trapped_volume(),
+                  r.time_filled >= 0 ? std::to_string(r.time_filled).c_str() : "", r.final_fill(), m, r.gate_excess());
+    o << k + 1 << ',' << r.case_name << ',' << r.case_file << b;
+  }
+  return o.str();
+}
+
+std::string render_compare_html(const std::vector<RunAnalysis>& runs) {
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"ladle_format_version\" content=\""
+    << kFormatVersion << "\">\n<title>Ladle run comparison</title>\n" << kStyle << "</head>\n<body>\n";
+  o << "<h1 id=\"title\">Run comparison (" << runs.size() << " runs)</h1>\n";
+  o << "<p class=\"note\">Ranked by entrapped air volume at the end (less is better), then fill time (shorter), then "
+       "gate-velocity excess over the critical velocity (smaller). Format version "
+    << kFormatVersion << ".</p>\n";
+  const auto idx = rank_runs(runs);
+  const int dim = runs.empty() ? 3 : runs[0].dimension;
+  const Units vu = vol_units(dim);
+  o << "<table id=\"table-ranking\"><tr><th>rank</th><th class=\"l\">case</th><th>trapped pores</th><th>trapped volume ("
+    << vu.name << ")</th><th>fill time (s)</th><th>final fill</th><th>max gate speed (m/s)</th><th>critical (m/s)</th>"
+       "<th>excess (m/s)</th></tr>\n";
+  for (size_t k = 0; k < idx.size(); ++k) {
+    const auto& r = runs[idx[k]];
+    double m = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& g : r.gates)
+      if (std::isfinite(g.max_speed())) m = std::isnan(m) ? g.max_speed() : std::max(m, g.max_speed());
+    o << "<tr><td>" << k + 1 << "</td><td class=\"l\">" << html_escape(r.case_name) << "<br><span class=\"note\">"
+      << html_escape(r.case_file) << "</span></td><td>" << r.trapped().size() << "</td><td>"
+      << f("%.4g", r.trapped_volume() * vu.scale) << "</td><td>" << (r.time_filled >= 0 ? f("%.4g", r.time_filled) : "not reached")
+      << "</td><td>" << f("%.4f", r.final_fill()) << "</td><td>" << f("%.3g", m) << "</td><td>"
+      << f("%.3g", r.critical_gate_velocity) << "</td><td" << (r.gate_excess() > 0 ? " class=\"warn\"" : "") << ">"
+      << f("%.3g", r.gate_excess()) << "</td></tr>\n";
+  }
+  o << "</table>\n";
+  PlotSpec p;
+  p.id = "plot-compare-fill";
+  p.title = "Fill fraction over time";
+  p.x_label = "time (s)";
+  p.y_label = "fill fraction";
+  p.y_min = 0.0;
+  p.y_max = 1.0;
+  PlotSpec q;
+  q.id = "plot-compare-pores";
+  q.title = "Entrapped air volume over time";
+  q.x_label = "time (s)";
+  q.y_label = std::string("volume (") + (dim == 2 ? "mm2" : "mm3") + ")";
+  q.y_min = 0.0;
+  int k = 0;
+  for (size_t i : idx) {
+    const auto& r = runs[i];
+    PlotSeries s{r.case_name, {}, {}, kPalette[k % 10], false};
+    PlotSeries v{r.case_name, {}, {}, kPalette[k % 10], false};
+    ++k;
+    for (const auto& row : r.fill) {
+      s.x.push_back(row.time), s.y.push_back(row.wet_fraction);
+      v.x.push_back(row.time), v.y.push_back(row.pore_volume * vu.scale);
+    }
+    p.series.push_back(s);
+    q.series.push_back(v);
+  }
+  o << "<h2>Fill fraction</h2>\n" << svg_line_plot(p) << "<h2>Entrapped air</h2>\n" << svg_line_plot(q);
+  o << "<h2>Fill time of each run</h2>\n";
+  k = 0;
+  for (size_t i : idx) {
+    Picture pic = runs[i].fill_time_picture;
+    pic.id = "img-compare-" + std::to_string(++k);
+    pic.caption = std::to_string(k) + ". " + runs[i].case_name + ": " + pic.caption;
+    o << img(pic, 400);
+  }
+  o << "</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace ladle::analysis

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+/// ladle-post CASE.toml: where air gets trapped in a mold fill (pores, fill time, gate velocity).
+/// ladle-post --compare A.toml B.toml ... --output DIR: ranks several runs of one mold.
+/// Bad input prints one line "ladle-post: error: ..." and exits 2; a bug exits 1.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "ladle/core/error.hpp"
+#include "post_app.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ladle-post: fill fraction, fill time, entrapped air pores and gate velocity of a run"};
+  std::vector<std::string> cases;
+  std::vector<std::string> compare;
+  std::string output;
+  ladle::PostAppOptions opt;
+  bool no_snapshots = false;
+  app.add_option("case", cases, "case file (.toml) whose run to analyse");
+  app.add_option("--compare", compare, "several case files of the same mold to rank")->expected(2, 1000);
+  app.add_option("--output,-o", output, "directory for the compare report (with --compare)");
+  app.add_option("--fill-threshold", opt.fill_threshold,
+                 "fill fraction that counts as filled (default 0.98 x the case's stop_fill_fraction)");
+  app.add_option("--late-fraction", opt.late_fraction, "share of the cavity volume reported as last to fill (0.05)");
+  app.add_flag("--no-snapshots", no_snapshots, "do not write occupancy_NNNNNN.vti and occupancy.pvd");
+  app.add_flag("--quiet,-q", opt.quiet, "print nothing but errors");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : ladle::kExitInputError;
+  }
+  opt.write_snapshots = !no_snapshots;
+  try {
+    if (!compare.empty()) {
+      std::vector<std::filesystem::path> files(compare.begin(), compare.end());
+      files.insert(files.end(), cases.begin(), cases.end());
+      return ladle::run_compare_app(files, output, opt, stdout);
+    }
+    if (cases.size() != 1) throw ladle::InputError("ladle-post", "", "give one case file, or --compare A.toml B.toml ... --output DIR");
+    if (!output.empty()) throw ladle::InputError("--output", "", "only used with --compare (a run's outputs go to its post directory)");
+    return ladle::run_post_app(cases[0], opt, stdout);
+  } catch (const ladle::InputError& e) {
+    std::fprintf(stderr, "ladle-post: error: %s\n", e.what());
+    return ladle::kExitInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ladle-post: internal error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include "post_app.hpp"
+
+#include "ladle/analysis/report.hpp"
+#include "ladle/analysis/run_analysis.hpp"
+#include "ladle/core/atomic_file.hpp"
+#include "ladle/core/error.hpp"
+#include "ladle/io/case_config.hpp"
+
+namespace ladle {
+namespace {
+
+analysis::PostOptions to_options(const PostAppOptions& o) {
+  analysis::PostOptions p;
+  p.fill_threshold = o.fill_threshold;
+  p.late_fraction = o.late_fraction;
+  p.progress = !o.quiet;
+  return p;
+}
+
+void check_options(const PostAppOptions& o) {
+  if (o.fill_threshold > 1.0) throw InputError("--fill-threshold", "", "must lie in [0, 1]");
+  if (!(o.late_fraction > 0.0 && o.late_fraction <= 1.0)) throw InputError("--late-fraction", "", "must lie in (0, 1]");
+}
+
+}  // namespace
+
+int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& options, std::FILE* out) {
+  check_options(options);
+  const CaseConfig config = read_case(case_file);
+  const auto dir = config.post_dir();
+  ensure_writable_directory(dir, "post directory");
+  analysis::PostOptions p = to_options(options);
+  if (options.write_snapshots) p.snapshot_dir = dir;
+  const analysis::RunAnalysis run = analysis::analyze_case(config, p);
+  analysis::write_run_outputs(run, dir);
+  if (!options.quiet) {
+    std::fputs(analysis::summary_table(run).c_str(), out);
+    std::fprintf(out, "  outputs               %s (report.html, pores.json, pores.csv, fill.csv, gates.csv, fill_time.vti%s)\n",
+                 dir.string().c_str(), options.write_snapshots ? ", occupancy.pvd" : "");
+  }
+  return 0;
+}
+
+int run_compare_app(const std::vector<std::filesystem::path>& case_files, const std::filesystem::path& output_dir,
+                    const PostAppOptions& options, std::FILE* out) {
+  check_options(options);
+  if (case_files.size() < 2) throw InputError("--compare", "", "needs at least two case files");
+  if (output_dir.empty()) throw InputError("--compare", "", "needs --output DIR");
+  std::vector<CaseConfig> configs;
+  for (const auto& f : case_files) configs.push_back(read_case(f));
+  ensure_writable_directory(output_dir, "compare output directory");
+  std::vector<analysis::RunAnalysis> runs;
+  for (const auto& c : configs) {
+    if (c.dimension != configs[0].dimension)
+      throw InputError(c.case_file.string(), "case.dimension", "differs from " + configs[0].case_file.string());
+    runs.push_back(analysis::analyze_case(c, to_options(options)));
+  }
+  write_text_atomically(output_dir / "compare.csv", analysis::compare_csv(runs));
+  write_text_atomically(output_dir / "compare.html", analysis::render_compare_html(runs));
+  if (!options.quiet) {
+    const auto order = analysis::rank_runs(runs);
+    std::fprintf(out, "ladle-post: %zu runs ranked (trapped air, then fill time, then gate-velocity excess)\n", runs.size());
+    const double vs = runs[0].dimension == 2 ? 1e6 : 1e9;
+    const char* vu = runs[0].dimension == 2 ? "mm2" : "mm3";
+    for (size_t k = 0; k < order.size(); ++k) {
+      const auto& r = runs[order[k]];
+      std::fprintf(out, "  %zu. %-24s trapped %zu pore(s) %.4g %s, fill time %s, gate excess %.3g m/s\n", k + 1,
+                   r.case_name.c_str(), r.trapped().size(), r.trapped_volume() * vs, vu,
+                   r.time_filled >= 0 ? (std::to_string(r.time_filled) + " s").c_str() : "not reached", r.gate_excess());
+    }
+    std::fprintf(out, "  report                %s\n", (output_dir / "compare.html").string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace ladle
