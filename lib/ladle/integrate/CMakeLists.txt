@@ -1,1 +1,1 @@
-# sources of ladle/integrate are added here
+target_sources(ladle_core PRIVATE simulation.cpp run_output.cpp)

@@ -308,11 +308,17 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   c.sound_speed = fl.quantity("sound_speed", Quantity::Velocity, 40.0);
   if (!(c.sound_speed > 0)) fl.fail("sound_speed", "must be positive");
   c.gravity = fl.vector("gravity", Quantity::Acceleration, Vec3(0, 0, -9.81));
+  c.viscosity_model = fl.choice("viscosity_model", {"strain_rate", "morris"}, "strain_rate") == "strain_rate"
+                          ? ViscosityModel::StrainRate
+                          : ViscosityModel::Morris;
   fl.finish();
 
   Section wl(sub("wall"), "wall", name, L);
   c.wall = wl.choice("condition", {"free_slip", "no_slip"}, "free_slip") == "free_slip" ? WallCondition::FreeSlip
                                                                                           : WallCondition::NoSlip;
+  c.ghost_pressure = wl.choice("ghost_pressure", {"hydrostatic", "mirror"}, "hydrostatic") == "hydrostatic"
+                         ? GhostPressure::Hydrostatic
+                         : GhostPressure::Mirror;
   c.lj_r0_ratio = wl.number("lj_r0_ratio", 0.25);
   if (!(c.lj_r0_ratio > 0 && c.lj_r0_ratio <= 1)) wl.fail("lj_r0_ratio", "must lie in (0, 1]");
   c.lj_b0 = wl.number("lj_b0", 20.0);
@@ -444,8 +450,10 @@ std::string resolved_case_toml(const CaseConfig& c) {
   o << "\n[particles]\ndx = " << len(c.dx) << "\nh_ratio = " << fmt(c.h_ratio) << "\nkernel = \""
     << (c.kernel == KernelChoice::CubicSpline ? "cubic_spline" : "wendland_c2") << "\"\n\n";
   o << "[fluid]\ndensity = " << fmt(c.density) << "\nviscosity = " << fmt(c.viscosity) << "\nsound_speed = "
-    << fmt(c.sound_speed) << "\ngravity = " << vec(c.gravity) << "\n\n";
+    << fmt(c.sound_speed) << "\ngravity = " << vec(c.gravity) << "\nviscosity_model = \""
+    << (c.viscosity_model == ViscosityModel::StrainRate ? "strain_rate" : "morris") << "\"\n\n";
   o << "[wall]\ncondition = \"" << (c.wall == WallCondition::FreeSlip ? "free_slip" : "no_slip")
+    << "\"\nghost_pressure = \"" << (c.ghost_pressure == GhostPressure::Hydrostatic ? "hydrostatic" : "mirror")
     << "\"\nlj_r0_ratio = " << fmt(c.lj_r0_ratio) << "\nlj_b0 = " << fmt(c.lj_b0) << "\nlj_a = " << fmt(c.lj_a)
     << "\nlj_b = " << fmt(c.lj_b) << "\n\n";
   o << "[solver]\nstart_time = " << fmt(c.start_time) << "\nend_time = " << fmt(c.end_time)

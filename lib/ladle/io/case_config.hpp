@@ -45,6 +45,18 @@ enum class WallCondition { FreeSlip, NoSlip };
 enum class GateShape { Rectangle, Circle };
 enum class ScheduleKind { Velocity, FlowRate, Table };
 
+/// How Type II ghosts get their pressure from the detecting point A'.
+enum class GhostPressure {
+  Mirror,       ///< p_A = p_A', Eq. (13) of the seed paper as printed
+  Hydrostatic,  ///< p_A = p_A' + rho_A' g . (x_A - x_A'): keeps still water still near floors
+};
+
+/// Laminar viscous term of Eq. (7).
+enum class ViscosityModel {
+  StrainRate,  ///< mu eps^{ab} / rho^2 pair sum with the shear strain rate (Eq. (7), Liu & Liu 2003)
+  Morris,      ///< Morris, Fox & Zhu (1997) Eq. (8): one pass, the usual choice for channel flows
+};
+
 /// A pour schedule: the gate's normal speed over time.
 struct FlowSchedule {
   ScheduleKind kind = ScheduleKind::Velocity;
@@ -104,9 +116,11 @@ struct CaseConfig {
   Real viscosity = 1.0e-3;           ///< Pa s
   Real sound_speed = 40.0;           ///< m/s
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s2, 3D coordinates
+  ViscosityModel viscosity_model = ViscosityModel::StrainRate;
 
   // [wall]
   WallCondition wall = WallCondition::FreeSlip;
+  GhostPressure ghost_pressure = GhostPressure::Hydrostatic;
   Real lj_r0_ratio = 0.25;           ///< r0 = ratio * dx, Eq. (16)
   Real lj_b0 = 20.0;                 ///< m2/s2
   Real lj_a = 12.0, lj_b = 4.0;

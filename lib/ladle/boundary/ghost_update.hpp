@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Type II ghost particles take their values from their detecting points A' (section 2.3):
+/// Shepard interpolation of the fluid, Eqs. (13)-(15) of the seed paper,
+///   f_A' = sum_j f_j (m_j/rho_j) W_A'j / sum_j (m_j/rho_j) W_A'j,
+/// then the velocity is mirrored about the wall: v_A = v_t - v_n (free slip) or
+/// v_A = -v_t - v_n (no slip; the paper's text prints the free-slip formula for both).
+/// With GhostPressure::Hydrostatic the ghost adds the hydrostatic head between A' and A,
+/// p_A = p_A' + rho_A' g . (x_A - x_A'), and takes the matching density from Eq. (11).
+#include <cmath>
+
+#include "ladle/io/case_config.hpp"
+#include "ladle/neighbors/sph_source.hpp"
+#include "ladle/particles/particle_store.hpp"
+#include "ladle/physics/eos_tait.hpp"
+
+namespace ladle {
+
+/// Mirrors a velocity sampled at A' for the ghost with unit normal n (pointing into the fluid).
+inline Vec3 mirror_ghost_velocity(const Vec3& v_detect, const Vec3& n, WallCondition wall) {
+  const Vec3 vn = v_detect.dot(n) * n;
+  const Vec3 vt = v_detect - vn;
+  return wall == WallCondition::FreeSlip ? Vec3(vt - vn) : Vec3(-vt - vn);
+}
+
+struct GhostUpdateParameters {
+  WallCondition wall = WallCondition::FreeSlip;
+  GhostPressure pressure = GhostPressure::Hydrostatic;
+  Vec3 gravity = Vec3::Zero();
+  /// Minimum Shepard weight sum for a ghost to count as wetted; below it the ghost is inactive
+  /// (no fluid near its detecting point) and takes no part in the sums.
+  Real min_weight = 0.05;
+};
+
+/// Shepard values at the detecting points of ghosts [begin, end) from `fluid`.
+template <class Kernel>
+void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t end, const SphSource& fluid,
+                   const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp) {
+  const double support2 = kernel.support() * kernel.support();
+#pragma omp parallel for schedule(static)
+  for (size_t a = begin; a < end; ++a) {
+    const Vec3 xa = g.detecting_point[a];
+    double wsum = 0.0, psum = 0.0, rsum = 0.0;
+    Vec3 vsum = Vec3::Zero();
+    if (!fluid.empty())
+      fluid.grid->for_each_candidate(xa, [&](std::uint32_t j) {
+        Vec3 d = xa - fluid.x[j];
+        wrap_grid.wrap_displacement(d);
+        const double r2 = d.squaredNorm();
+        if (r2 >= support2) return;
+        const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
+        wsum += w;
+        psum += fluid.p[j] * w;
+        rsum += fluid.rho[j] * w;
+        vsum += fluid.v[j] * w;
+      });
+    if (wsum < gp.min_weight) {
+      g.active[a] = 0;
+      g.rho[a] = eos.rho0;
+      g.p[a] = 0.0;
+      g.v[a] = Vec3::Zero();
+      g.m[a] = eos.rho0 * g.volume;
+      continue;
+    }
+    g.active[a] = 1;
+    const double p_detect = psum / wsum;
+    const double rho_detect = rsum / wsum;
+    g.v[a] = mirror_ghost_velocity(vsum / wsum, g.normal[a], gp.wall);
+    if (gp.pressure == GhostPressure::Hydrostatic) {
+      g.p[a] = p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa);
+      g.rho[a] = g.p[a] > -eos.p0 ? eos.density(g.p[a]) : eos.rho0;
+    } else {
+      g.p[a] = p_detect;
+      g.rho[a] = rho_detect;
+    }
+    g.m[a] = g.rho[a] * g.volume;
+  }
+}
+
+}  // namespace ladle

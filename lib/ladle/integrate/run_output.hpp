@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// ladle-solve as a library call: reads the mesher's output, runs the Simulation to the end
+/// time (or until the cavity is full), and writes snapshots, the .pvd index, log.csv,
+/// leaks.csv, case.resolved.toml and run_summary.json into the case's run folder.
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "ladle/io/case_config.hpp"
+
+namespace ladle {
+
+struct RunOptions {
+  bool quiet = false;                         ///< no progress output
+  const std::atomic<bool>* stop = nullptr;    ///< set (e.g. by SIGINT) to stop after a final snapshot
+  double log_interval_s = 10.0;               ///< plain progress lines when not on a terminal
+};
+
+struct RunResult {
+  std::string stop_reason;   ///< "end time", "fill fraction", "interrupted"
+  double time = 0.0;
+  long long steps = 0;
+  long long leaked = 0;
+  double wall_seconds = 0.0;
+  nlohmann::json summary;    ///< the content of run_summary.json
+};
+
+/// Runs a case whose mesh (config.mesh_dir()) exists. Throws InputError for bad input and
+/// InstabilityError (after writing diagnostic.vtp) when the run blows up.
+RunResult run_case(const CaseConfig& config, const RunOptions& options = {});
+
+}  // namespace ladle

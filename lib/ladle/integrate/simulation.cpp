@@ -1,0 +1,503 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/integrate/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "ladle/boundary/ghost_update.hpp"
+#include "ladle/core/error.hpp"
+#include "ladle/kernels/cubic_spline.hpp"
+#include "ladle/kernels/wendland_c2.hpp"
+#include "ladle/particles/particle_kind.hpp"
+#include "ladle/physics/eos_tait.hpp"
+#include "ladle/physics/fluid_rates.hpp"
+
+namespace ladle {
+
+std::string_view limit_name(TimeStepLimit l) {
+  switch (l) {
+    case TimeStepLimit::Cfl: return "cfl";
+    case TimeStepLimit::Force: return "force";
+    case TimeStepLimit::Viscous: return "viscous";
+    case TimeStepLimit::Output: return "output";
+  }
+  return "?";
+}
+
+Real GateInlet::injected_volume() const {
+  return Real(layers_converted) * Real(front_layer.size()) * std::pow(dx, dimension);
+}
+
+SolverSettings SolverSettings::from_case(const CaseConfig& c) {
+  SolverSettings s;
+  s.dimension = c.dimension;
+  s.dx = c.dx;
+  s.h = c.h();
+  s.kernel = c.kernel;
+  s.rho0 = c.density;
+  s.sound_speed = c.sound_speed;
+  s.viscosity = c.viscosity;
+  s.gravity = c.run_gravity();
+  s.wall = c.wall;
+  s.ghost_pressure = c.ghost_pressure;
+  s.viscosity_model = c.viscosity_model;
+  s.lj_r0 = c.lj_r0_ratio * c.dx;
+  s.lj_b0 = c.lj_b0;
+  s.lj_a = c.lj_a;
+  s.lj_b = c.lj_b;
+  s.alpha = c.alpha_viscosity;
+  s.beta = c.beta_viscosity;
+  s.eta_ratio = c.eta_ratio;
+  s.cfl = c.cfl;
+  s.periodic_axis = c.periodic_axis;
+  s.start_time = c.start_time;
+  s.end_time = c.end_time;
+  s.max_density_deviation = c.max_density_deviation;
+  s.min_time_step = c.min_time_step;
+  s.gates = c.gates;
+  return s;
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+/// Grids, scratch arrays and the cavity's signed distance: the parts of the state that are
+/// derived (rebuilt from the particles), kept out of the public header.
+struct Simulation::Impl {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  CellGrid fluid_grid, ghost_grid, wall_grid, inlet_grid;
+  // Inlet particles as a neighbour source: fixed density rho0, pressure 0, mass rho0 V.
+  std::vector<Real> inlet_rho, inlet_p, inlet_m;
+  std::vector<std::array<Real, 6>> inlet_strain;
+  // Leak test: the mesher's signed distance (positive inside the cavity), if given.
+  std::optional<ImageGrid> cavity;
+  const PointField* sdf = nullptr;
+  TaitEos eos{1000.0, 40.0};
+  std::vector<std::uint32_t> identity;
+
+  /// Trilinear (bilinear in 2D) sample of the signed distance at p; +inf without a cavity.
+  double signed_distance(const Vec3& p, int dimension) const {
+    if (!sdf) return 1e300;
+    const ImageGrid& g = *cavity;
+    double f[3];
+    int i0[3];
+    for (int a = 0; a < 3; ++a) {
+      if (a >= dimension || g.cells[static_cast<size_t>(a)] == 1) {
+        i0[a] = 0;
+        f[a] = 0;
+        continue;
+      }
+      double s = (p[a] - g.origin[a]) / g.spacing - 0.5;
+      int n = g.cells[static_cast<size_t>(a)];
+      if (s < 0 || s > n - 1) return -1e300;  // outside the mask: outside the mold's box
+      i0[a] = std::min(int(std::floor(s)), n - 2);
+      f[a] = s - i0[a];
+    }
+    double sum = 0.0;
+    for (int c = 0; c < 8; ++c) {
+      int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+      if ((dj && g.cells[1] == 1) || (dk && g.cells[2] == 1)) continue;
+      double w = (di ? f[0] : 1 - f[0]) * (g.cells[1] == 1 ? 1.0 : (dj ? f[1] : 1 - f[1])) *
+                 (g.cells[2] == 1 ? 1.0 : (dk ? f[2] : 1 - f[2]));
+      sum += w * sdf->values[static_cast<size_t>(g.index(i0[0] + di, i0[1] + dj, i0[2] + dk))];
+    }
+    return sum;
+  }
+};
+
+Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const ImageGrid* cavity)
+    : impl_(std::make_unique<Impl>()), settings_(std::move(settings)) {
+  const auto& s = settings_;
+  const int d = s.dimension;
+  const Real volume = std::pow(s.dx, d);
+  impl_->eos = TaitEos(s.rho0, s.sound_speed);
+  const std::string file = "mesh particles";
+  const auto& kind = mesh.require("kind", 1, file).values;
+  const auto& normal = mesh.require("normal", 3, file).values;
+  const auto& detect = mesh.require("detecting_point", 3, file).values;
+  const auto& measure = mesh.require("measure", 1, file).values;
+  const auto& gate_id = mesh.require("gate_id", 1, file).values;
+  const auto& layer = mesh.require("layer", 1, file).values;
+  auto vec3 = [](const std::vector<double>& v, size_t i) { return Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
+
+  // Periodic runs drop the walls that close the periodic direction and what lies beyond it.
+  auto outside_period = [&](const Vec3& x) {
+    if (s.periodic_axis < 0) return false;
+    return x[s.periodic_axis] < s.periodic_lo || x[s.periodic_axis] >= s.periodic_hi;
+  };
+
+  impl_->lo = Vec3::Constant(1e300);
+  impl_->hi = Vec3::Constant(-1e300);
+  gates_.resize(s.gates.size());
+  for (size_t g = 0; g < s.gates.size(); ++g) {
+    gates_[g].name = s.gates[g].name;
+    gates_[g].schedule = s.gates[g].schedule;
+    gates_[g].dx = s.dx;
+    gates_[g].dimension = d;
+  }
+  std::vector<std::pair<Vec3, Real>> blocks;  // fluid: position, depth below its block's top
+  for (size_t i = 0; i < mesh.points.size(); ++i) {
+    const Vec3 x = mesh.points[i];
+    impl_->lo = impl_->lo.cwiseMin(x);
+    impl_->hi = impl_->hi.cwiseMax(x);
+    if (outside_period(x)) continue;
+    switch (static_cast<ParticleKind>(int(kind[i]))) {
+      case ParticleKind::Fluid: blocks.emplace_back(x, 0.0); break;
+      case ParticleKind::Wall:
+        walls_.x.push_back(x);
+        walls_.normal.push_back(vec3(normal, i));
+        walls_.measure.push_back(measure[i]);
+        break;
+      case ParticleKind::Ghost:
+        ghosts_.x.push_back(x);
+        ghosts_.detecting_point.push_back(vec3(detect, i));
+        ghosts_.normal.push_back(vec3(normal, i));
+        break;
+      case ParticleKind::Inlet: {
+        int g = int(gate_id[i]);
+        if (g < 0 || g >= int(gates_.size()))
+          throw InputError(file, "particle " + std::to_string(i), "inlet particle of unknown gate " + std::to_string(g));
+        gates_[size_t(g)].normal = vec3(normal, i);
+        if (int(layer[i]) == 0) gates_[size_t(g)].front_layer.push_back(x);
+        break;
+      }
+    }
+  }
+  if (s.periodic_axis >= 0) {
+    impl_->lo[s.periodic_axis] = s.periodic_lo;
+    impl_->hi[s.periodic_axis] = s.periodic_hi;
+  }
+  for (auto& g : gates_) {
+    if (g.front_layer.empty()) throw InputError(file, "gate '" + g.name + "'", "has no inlet particles");
+    g.open_area = Real(g.front_layer.size()) * std::pow(s.dx, d - 1);
+  }
+
+  // Initial fluid at hydrostatic density: depth below the highest particle of the connected
+  // body along gravity (blocks are boxes, so the top row lies dx/2 under the block's top).
+  const Vec3 gdir = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
+  double top = -1e300;
+  for (auto& [x, depth] : blocks) top = std::max(top, -x.dot(gdir));
+  for (auto& [x, depth] : blocks) {
+    const double depth_below = top - (-x.dot(gdir)) + 0.5 * s.dx;
+    const double p = s.rho0 * s.gravity.norm() * depth_below;
+    const double rho = impl_->eos.density(p);
+    size_t i = fluid_.push(x, Vec3::Zero(), rho, rho * volume, next_id_++);
+    fluid_.p[i] = p;
+  }
+  (void)measure;
+
+  const Real margin = 2.0 * s.h + 2.0 * s.dx;
+  Vec3 lo = impl_->lo - Vec3::Constant(margin), hi = impl_->hi + Vec3::Constant(margin);
+  if (d == 2) {
+    lo.z() = -s.h;
+    hi.z() = s.h;
+  }
+  if (s.periodic_axis >= 0) {
+    lo[s.periodic_axis] = s.periodic_lo;
+    hi[s.periodic_axis] = s.periodic_hi;
+  }
+  impl_->lo = lo;
+  impl_->hi = hi;
+  const double cell = 2.0 * s.h;
+  for (CellGrid* g : {&impl_->fluid_grid, &impl_->ghost_grid, &impl_->wall_grid, &impl_->inlet_grid})
+    g->configure(lo, hi, cell, d, s.periodic_axis);
+
+  // Ghosts and walls never move: sort them by cell once so their sums read memory in order.
+  {
+    CellGrid& gg = impl_->ghost_grid;
+    gg.build(ghosts_.x);
+    auto order = gg.order();
+    auto reorder = [&](std::vector<Vec3>& f) {
+      std::vector<Vec3> t(f.size());
+      for (size_t k = 0; k < order.size(); ++k) t[k] = f[order[k]];
+      f.swap(t);
+    };
+    reorder(ghosts_.x);
+    reorder(ghosts_.detecting_point);
+    reorder(ghosts_.normal);
+    gg.build(ghosts_.x);
+    const size_t n = ghosts_.size();
+    ghosts_.v.assign(n, Vec3::Zero());
+    ghosts_.rho.assign(n, s.rho0);
+    ghosts_.p.assign(n, 0.0);
+    ghosts_.volume = volume;
+    ghosts_.m.assign(n, s.rho0 * volume);
+    ghosts_.strain.assign(n, {0, 0, 0, 0, 0, 0});
+    ghosts_.active.assign(n, 0);
+    impl_->wall_grid.build(walls_.x);
+  }
+
+  if (cavity) {
+    impl_->cavity = *cavity;
+    impl_->sdf = impl_->cavity->find("signed_distance");
+  }
+  time_ = s.start_time;
+}
+
+Simulation::~Simulation() = default;
+
+PointCloud Simulation::snapshot() const {
+  PointCloud c;
+  const size_t nf = fluid_.size(), ni = inlet_.size(), n = nf + ni;
+  c.points.reserve(n);
+  auto& vel = c.add_field("velocity", 3);
+  auto& rho = c.add_field("density", 1);
+  auto& p = c.add_field("pressure", 1);
+  auto& m = c.add_field("mass", 1);
+  auto& kind = c.add_field("kind", 1, true);
+  auto& id = c.add_field("id", 1, true);
+  for (auto* f : {&vel, &rho, &p, &m, &kind, &id}) f->values.reserve(n * size_t(f->components));
+  for (size_t i = 0; i < nf; ++i) {
+    c.points.push_back(fluid_.x[i]);
+    for (int a = 0; a < 3; ++a) vel.values.push_back(fluid_.v[i][a]);
+    rho.values.push_back(fluid_.rho[i]);
+    p.values.push_back(fluid_.p[i]);
+    m.values.push_back(fluid_.m[i]);
+    kind.values.push_back(double(ParticleKind::Fluid));
+    id.values.push_back(double(fluid_.id[i]));
+  }
+  for (size_t i = 0; i < ni; ++i) {
+    c.points.push_back(inlet_.x[i]);
+    for (int a = 0; a < 3; ++a) vel.values.push_back(inlet_.v[i][a]);
+    rho.values.push_back(settings_.rho0);
+    p.values.push_back(0.0);
+    m.values.push_back(settings_.rho0 * std::pow(settings_.dx, settings_.dimension));
+    kind.values.push_back(double(ParticleKind::Inlet));
+    id.values.push_back(-1.0 - inlet_.gate[i]);
+  }
+  std::ostringstream t;
+  t.precision(12);
+  t << time_;
+  c.metadata["time"] = t.str();
+  c.metadata["step"] = std::to_string(steps_);
+  c.metadata["dimension"] = std::to_string(settings_.dimension);
+  c.metadata["dx"] = std::to_string(settings_.dx);
+  c.metadata["h"] = std::to_string(settings_.h);
+  return c;
+}
+
+Real Simulation::fluid_volume() const {
+  Real v = 0;
+  for (size_t i = 0; i < fluid_.size(); ++i) v += fluid_.m[i] / settings_.rho0;
+  return v;
+}
+
+namespace {
+
+template <class Kernel>
+struct StepKernels {
+  static void rates(const Kernel& k, FluidParticles& f, GhostParticles& g, const std::array<SphSource, 3>& sources,
+                    const CellGrid& fluid_grid, const CellGrid& wall_grid, const WallParticles& walls,
+                    const MomentumParameters& mp, bool need_strain) {
+    SphTargets ft{&fluid_grid, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr};
+    density_rate_and_strain(k, ft, 0, f.size(), sources, f.drho.data(), need_strain ? f.strain.data() : nullptr);
+    if (need_strain && g.size() > 0) {
+      SphTargets gt{&fluid_grid, g.x.data(), g.v.data(), g.rho.data(), g.p.data(), g.m.data(), g.active.data()};
+      density_rate_and_strain(k, gt, 0, g.size(), sources, nullptr, g.strain.data());
+    }
+    acceleration(k, ft, f.strain.data(), 0, f.size(), sources, &wall_grid, walls.x.data(), mp, f.a.data());
+  }
+};
+
+}  // namespace
+
+void Simulation::step(Real dt_cap) {
+  using clock = std::chrono::steady_clock;
+  const auto& s = settings_;
+  Impl& im = *impl_;
+  const int d = s.dimension;
+  const Real volume = std::pow(s.dx, d);
+  const size_t n = fluid_.size();
+
+  // 1. Predictor: values at integer time n from the half step, Eq. (12) leapfrog.
+  auto t0 = clock::now();
+  const double half_prev = 0.5 * dt_prev_;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a_prev[i];
+    fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho_prev[i];
+    fluid_.p[i] = im.eos.pressure(fluid_.rho[i]);
+  }
+  times_.predict += seconds_since(t0);
+
+  // 2. Sort the fluid by cell (counting sort) and reorder its arrays to match.
+  t0 = clock::now();
+  im.fluid_grid.build(fluid_.x);
+  fluid_.permute(im.fluid_grid.order());
+  im.fluid_grid.build(fluid_.x);
+  // Inlet particles: positions follow from each gate's travelled distance.
+  inlet_.x.clear();
+  inlet_.v.clear();
+  inlet_.gate.clear();
+  inlet_.layer.clear();
+  for (size_t g = 0; g < gates_.size(); ++g) {
+    const GateInlet& gate = gates_[g];
+    const Vec3 vel = gate.schedule.speed(time_, gate.open_area) * gate.normal;
+    for (int k = 0; k < 4; ++k)
+      for (const Vec3& p0 : gate.front_layer) {
+        inlet_.x.push_back(p0 + (gate.travelled - k * s.dx) * gate.normal);
+        inlet_.v.push_back(vel);
+        inlet_.gate.push_back(int(g));
+        inlet_.layer.push_back(k);
+      }
+  }
+  im.inlet_rho.assign(inlet_.size(), s.rho0);
+  im.inlet_p.assign(inlet_.size(), 0.0);
+  im.inlet_m.assign(inlet_.size(), s.rho0 * volume);
+  im.inlet_strain.assign(inlet_.size(), {0, 0, 0, 0, 0, 0});
+  im.inlet_grid.build(inlet_.x);
+  times_.sort += seconds_since(t0);
+
+  // 3. Type II ghosts from their detecting points, Eqs. (13)-(15).
+  t0 = clock::now();
+  SphSource fluid_src{&im.fluid_grid, fluid_.x.data(), fluid_.v.data(), fluid_.rho.data(), fluid_.p.data(),
+                      fluid_.m.data(), fluid_.strain.data(), nullptr};
+  GhostUpdateParameters gp{s.wall, s.ghost_pressure, s.gravity, 0.05};
+  auto ghost_pass = [&](const auto& kernel) {
+    update_ghosts(kernel, ghosts_, 0, ghosts_.size(), fluid_src, im.fluid_grid, im.eos, gp);
+  };
+  CubicSpline cubic(s.h, d);
+  WendlandC2 wendland(s.h, d);
+  if (s.kernel == KernelChoice::CubicSpline) ghost_pass(cubic); else ghost_pass(wendland);
+  times_.ghosts += seconds_since(t0);
+
+  // 4. Rates: Eq. (6), strain rate, Eq. (7) with Eqs. (9), (10), (16).
+  t0 = clock::now();
+  SphSource ghost_src{&im.ghost_grid, ghosts_.x.data(), ghosts_.v.data(), ghosts_.rho.data(), ghosts_.p.data(),
+                      ghosts_.m.data(), ghosts_.strain.data(), ghosts_.active.data()};
+  SphSource inlet_src{&im.inlet_grid, inlet_.x.data(), inlet_.v.data(), im.inlet_rho.data(), im.inlet_p.data(),
+                      im.inlet_m.data(), im.inlet_strain.data(), nullptr};
+  std::array<SphSource, 3> sources{fluid_src, ghost_src, inlet_src};
+  MomentumParameters mp;
+  mp.gravity = s.gravity;
+  mp.viscosity = s.viscosity;
+  mp.sound_speed = s.sound_speed;
+  mp.model = s.viscosity_model;
+  mp.av = ArtificialViscosity{s.alpha, s.beta, s.h, std::pow(s.eta_ratio * s.h, 2)};
+  mp.lj = LennardJones{s.lj_r0, s.lj_b0, s.lj_a, s.lj_b};
+  mp.eta2 = 0.01 * s.h * s.h;
+  const bool need_strain = s.viscosity > 0 && s.viscosity_model == ViscosityModel::StrainRate;
+  if (s.kernel == KernelChoice::CubicSpline)
+    StepKernels<CubicSpline>::rates(cubic, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp, need_strain);
+  else
+    StepKernels<WendlandC2>::rates(wendland, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp,
+                                   need_strain);
+  times_.rates += seconds_since(t0);
+
+  // 5. Corrector for time n, diagnostics, time step, kick and drift.
+  t0 = clock::now();
+  double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
+  long bad = -1;
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
+  for (size_t i = 0; i < n; ++i) {
+    fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a[i];
+    fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho[i];
+    const double v2 = fluid_.v[i].squaredNorm();
+    vmax2 = std::max(vmax2, v2);
+    amax2 = std::max(amax2, fluid_.a[i].squaredNorm());
+    dev = std::max(dev, std::abs(fluid_.rho[i] - s.rho0) / s.rho0);
+    ke += 0.5 * fluid_.m[i] * v2;
+    if (!std::isfinite(v2) || !std::isfinite(fluid_.rho[i]) || !std::isfinite(fluid_.a[i].squaredNorm())) {
+#pragma omp critical
+      bad = long(i);
+    }
+  }
+  diag_.kinetic_energy = ke;
+  diag_.max_speed = std::sqrt(vmax2);
+  diag_.max_density_deviation = dev;
+  diag_.max_acceleration = std::sqrt(amax2);
+  auto fail = [&](size_t i, const std::string& what) {
+    std::ostringstream o;
+    o << "instability at step " << steps_ << ", t = " << time_ << " s: " << what << " (fluid particle id "
+      << fluid_.id[i] << ", position " << fluid_.x[i].transpose() << " m)";
+    throw InstabilityError(o.str());
+  };
+  if (bad >= 0) fail(size_t(bad), "non-finite velocity, density or acceleration");
+  if (dev > s.max_density_deviation) {
+    size_t worst = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (std::abs(fluid_.rho[i] - s.rho0) > std::abs(fluid_.rho[worst] - s.rho0)) worst = i;
+    std::ostringstream o;
+    o << "density deviation " << dev * 100 << " % exceeds max_density_deviation " << s.max_density_deviation * 100 << " %";
+    fail(worst, o.str());
+  }
+
+  double vmax_inlet = 0.0;
+  for (const auto& g : gates_) vmax_inlet = std::max(vmax_inlet, g.schedule.speed(time_, g.open_area));
+  const double vmax = std::max(diag_.max_speed, vmax_inlet);
+  const double dt_cfl = s.cfl * s.h / (s.sound_speed + vmax);
+  const double dt_force = amax2 > 0 ? 0.25 * std::sqrt(s.h / std::sqrt(amax2)) : 1e300;
+  const double nu = s.viscosity / s.rho0;
+  const double dt_visc = nu > 0 ? 0.125 * s.h * s.h / nu : 1e300;
+  dt_ = dt_cfl;
+  limit_ = TimeStepLimit::Cfl;
+  if (dt_force < dt_) { dt_ = dt_force; limit_ = TimeStepLimit::Force; }
+  if (dt_visc < dt_) { dt_ = dt_visc; limit_ = TimeStepLimit::Viscous; }
+  if (dt_cap < dt_) { dt_ = dt_cap; limit_ = TimeStepLimit::Output; }
+  if (dt_ < s.min_time_step && limit_ != TimeStepLimit::Output) {
+    size_t worst = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (fluid_.a[i].squaredNorm() > fluid_.a[worst].squaredNorm()) worst = i;
+    fail(worst, "time step " + std::to_string(dt_) + " s below min_time_step (limit: " + std::string(limit_name(limit_)) + ")");
+  }
+
+  const double dt = dt_;
+  const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    fluid_.v_half[i] = fluid_.v[i] + half * fluid_.a[i];
+    fluid_.rho_half[i] = fluid_.rho[i] + half * fluid_.drho[i];
+    fluid_.x[i] += dt * fluid_.v_half[i];
+    im.fluid_grid.wrap_position(fluid_.x[i]);
+    fluid_.a_prev[i] = fluid_.a[i];
+    fluid_.drho_prev[i] = fluid_.drho[i];
+  }
+  dt_prev_ = dt;
+  time_ += dt;
+  ++steps_;
+  times_.integrate += seconds_since(t0);
+
+  // 6. Inlets advance; each layer that has moved dx past its place becomes fluid (section 2.4).
+  t0 = clock::now();
+  for (size_t g = 0; g < gates_.size(); ++g) {
+    GateInlet& gate = gates_[g];
+    const double v0 = gate.schedule.speed(time_ - dt, gate.open_area);
+    const double v1 = gate.schedule.speed(time_, gate.open_area);
+    gate.travelled += 0.5 * (v0 + v1) * dt;
+    gate.scheduled_volume += 0.5 * (v0 + v1) * dt * gate.open_area;
+    while (gate.travelled >= s.dx) {
+      gate.travelled -= s.dx;
+      const Vec3 vel = v1 * gate.normal;
+      for (const Vec3& p0 : gate.front_layer) {
+        const Vec3 x = p0 + (gate.travelled + s.dx) * gate.normal;
+        size_t i = fluid_.push(x, vel, s.rho0, s.rho0 * volume, next_id_++);
+        fluid_.p[i] = 0.0;
+      }
+      ++gate.layers_converted;
+    }
+  }
+  // Leaks: fluid through the mold wall (signed distance below -r0, beyond the reach of the
+  // Lennard-Jones wall) or out of the domain is removed and recorded, never lost silently.
+  const double leak_depth = -s.lj_r0;
+  for (size_t i = fluid_.size(); i-- > 0;) {
+    const Vec3& x = fluid_.x[i];
+    bool out = false;
+    for (int a = 0; a < d; ++a)
+      if (a != s.periodic_axis && (x[a] < im.lo[a] || x[a] > im.hi[a])) out = true;
+    if (!out && im.signed_distance(x, d) < leak_depth) out = true;
+    if (out) {
+      leaks_.push_back(Leak{time_, fluid_.id[i], x, fluid_.v_half[i]});
+      fluid_.swap_remove(i);
+    }
+  }
+  times_.inlet += seconds_since(t0);
+}
+
+}  // namespace ladle

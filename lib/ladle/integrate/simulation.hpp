@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// One SPH fill: the seed paper's weakly compressible SPH with the composite wall.
+/// Each step (leapfrog, Eq. (12), Liu & Liu 2003 section 4.4.3):
+///   1. predict v_n, rho_n from the half step; pressure from Eq. (11)
+///   2. sort fluid into cells (section 2.5), refresh Type II ghosts from detecting points, Eqs. (13)-(15)
+///   3. rates: continuity Eq. (6) and shear strain rate; momentum Eq. (7) with Eqs. (9)-(10),
+///      gravity and the Type I Lennard-Jones force Eq. (16)
+///   4. time step from CFL, force and viscous criteria; kick, drift
+///   5. inlets advance, full layers turn into fluid (section 2.4); leaks are counted and removed
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ladle/integrate/solver_settings.hpp"
+#include "ladle/io/point_cloud.hpp"
+#include "ladle/neighbors/cell_grid.hpp"
+#include "ladle/particles/particle_store.hpp"
+
+namespace ladle {
+
+/// A fluid particle removed because it crossed the mold wall.
+struct Leak {
+  Real time;
+  std::int64_t id;
+  Vec3 position;
+  Vec3 velocity;
+};
+
+/// Per-gate inlet state (section 2.4).
+struct GateInlet {
+  std::string name;
+  Vec3 normal = Vec3::Zero();          ///< run coordinates, into the cavity
+  std::vector<Vec3> front_layer;       ///< positions of layer 0 when freshly placed (dx/2 behind the plane)
+  Real open_area = 0.0;                ///< m2 (3D) or m (2D): particles per layer * dx^(d-1)
+  FlowSchedule schedule;
+  Real travelled = 0.0;                ///< m, distance the front layer moved since its placement
+  std::int64_t layers_converted = 0;
+  Real injected_volume() const;        ///< m3 (3D) or m2 (2D) turned into fluid so far
+  Real scheduled_volume = 0.0;         ///< integral of speed * area over time so far
+  Real dx = 0.0;
+  int dimension = 2;
+};
+
+enum class TimeStepLimit { Cfl, Force, Viscous, Output };
+std::string_view limit_name(TimeStepLimit l);
+
+struct StepDiagnostics {
+  Real kinetic_energy = 0.0;       ///< J (3D) or J/m (2D)
+  Real max_speed = 0.0;            ///< m/s
+  Real max_density_deviation = 0.0;///< max |rho - rho0| / rho0
+  Real max_acceleration = 0.0;
+};
+
+/// Raised by the instability guard; the caller writes a diagnostic snapshot and exits non-zero.
+struct InstabilityError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  /// `mesh` holds the particles written by ladle-mesh (fields of geometry/mesher.hpp).
+  /// `cavity` (optional) carries `signed_distance` for the leak test; without it only the
+  /// domain box is checked.
+  Simulation(SolverSettings settings, const PointCloud& mesh, const ImageGrid* cavity = nullptr);
+  ~Simulation();
+
+  /// Advances one step; `dt_cap` bounds the step (to land on output times).
+  void step(Real dt_cap = 1e300);
+
+  Real time() const { return time_; }
+  std::int64_t step_count() const { return steps_; }
+  Real last_dt() const { return dt_; }
+  TimeStepLimit last_limit() const { return limit_; }
+  const StepDiagnostics& diagnostics() const { return diag_; }
+  const FluidParticles& fluid() const { return fluid_; }
+  FluidParticles& fluid() { return fluid_; }
+  const GhostParticles& ghosts() const { return ghosts_; }
+  const WallParticles& walls() const { return walls_; }
+  const InletParticles& inlet() const { return inlet_; }
+  const std::vector<GateInlet>& gates() const { return gates_; }
+  const std::vector<Leak>& leaks() const { return leaks_; }
+  const SolverSettings& settings() const { return settings_; }
+
+  /// Fluid and inlet particles with velocity, density, pressure, mass, kind, id (snapshot fields).
+  PointCloud snapshot() const;
+  /// Total fluid volume at rest density (sum m / rho0).
+  Real fluid_volume() const;
+
+  /// Per-phase wall time, seconds, accumulated over all steps.
+  struct PhaseTimes {
+    double predict = 0, sort = 0, ghosts = 0, rates = 0, integrate = 0, inlet = 0;
+  };
+  const PhaseTimes& phase_times() const { return times_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  SolverSettings settings_;
+  FluidParticles fluid_;
+  GhostParticles ghosts_;
+  WallParticles walls_;
+  InletParticles inlet_;
+  std::vector<GateInlet> gates_;
+  std::vector<Leak> leaks_;
+  Real time_ = 0.0;
+  Real dt_ = 0.0;
+  Real dt_prev_ = 0.0;
+  TimeStepLimit limit_ = TimeStepLimit::Cfl;
+  std::int64_t steps_ = 0;
+  std::int64_t next_id_ = 0;
+  StepDiagnostics diag_;
+  PhaseTimes times_;
+};
+
+}  // namespace ladle

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The fluid's rates, as loops over a range of target particles reading neighbours through grids.
+///
+/// density_rate_and_strain  Eq. (6) of the seed paper in the standard form with the relative
+///   velocity (the text prints v_j; the paper's definitions of v_ij imply v_i - v_j):
+///     d rho_i / dt = sum_j m_j v_ij . grad_i W_ij
+///   and the shear strain rate of Eq. (7) (Liu & Liu 2003, Eq. 4.51):
+///     eps_i^{ab} = sum_j V_j v_ji^b dW/dx^a + sum_j V_j v_ji^a dW/dx^b - 2/3 delta^{ab} sum_j V_j v_ji . grad W
+/// acceleration  Eq. (7): pressure, Monaghan artificial viscosity (Eqs. (9)-(10)), laminar
+///   viscosity (strain-rate form, or Morris et al. 1997 as an option), gravity, and the Type I
+///   Lennard-Jones repulsion, Eq. (16).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "ladle/integrate/solver_settings.hpp"
+#include "ladle/io/case_config.hpp"
+#include "ladle/neighbors/sph_source.hpp"
+#include "ladle/physics/artificial_viscosity.hpp"
+#include "ladle/physics/lennard_jones.hpp"
+
+namespace ladle {
+
+/// Targets for a rate loop: positions, velocities, densities (and pressures for Eq. (7)).
+struct SphTargets {
+  const CellGrid* wrap_grid = nullptr;  ///< supplies the periodic minimum image
+  const Vec3* x = nullptr;
+  const Vec3* v = nullptr;
+  const Real* rho = nullptr;
+  const Real* p = nullptr;
+  const Real* m = nullptr;
+  const std::uint8_t* active = nullptr;  ///< skip targets with 0 (inactive ghosts)
+};
+
+template <class Kernel, size_t NS>
+void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
+                             const std::array<SphSource, NS>& sources, Real* drho_out,
+                             std::array<Real, 6>* strain_out) {
+  const double support2 = kernel.support() * kernel.support();
+#pragma omp parallel for schedule(static)
+  for (size_t i = begin; i < end; ++i) {
+    if (t.active && !t.active[i]) continue;
+    const Vec3 xi = t.x[i];
+    const Vec3 vi = t.v[i];
+    double drho = 0.0;
+    double e[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double div = 0.0;
+    for (const SphSource& s : sources) {
+      if (s.empty()) continue;
+      s.grid->for_each_candidate(xi, [&](std::uint32_t j) {
+        if (s.active && !s.active[j]) return;
+        Vec3 d = xi - s.x[j];
+        t.wrap_grid->wrap_displacement(d);
+        const double r2 = d.squaredNorm();
+        if (r2 >= support2 || r2 == 0.0) return;
+        const double r = std::sqrt(r2);
+        const Vec3 g = kernel.grad_factor(r) * d;  // grad_i W_ij
+        const Vec3 vji = s.v[j] - vi;
+        drho -= s.m[j] * vji.dot(g);
+        const double vol = s.m[j] / s.rho[j];
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) e[a][b] += vol * vji[b] * g[a];
+        div += vol * vji.dot(g);
+      });
+    }
+    if (drho_out) drho_out[i] = drho;
+    if (strain_out) {
+      auto& out = strain_out[i];
+      for (int a = 0; a < 3; ++a) out[static_cast<size_t>(a)] = 2.0 * e[a][a] - 2.0 / 3.0 * div;
+      out[3] = e[0][1] + e[1][0];
+      out[4] = e[0][2] + e[2][0];
+      out[5] = e[1][2] + e[2][1];
+    }
+  }
+}
+
+struct MomentumParameters {
+  Vec3 gravity = Vec3::Zero();
+  Real viscosity = 1e-3;  ///< dynamic, Pa s
+  Real sound_speed = 40.0;
+  ViscosityModel model = ViscosityModel::StrainRate;
+  ArtificialViscosity av;
+  LennardJones lj;
+  Real eta2 = 0.0;        ///< for the Morris denominator
+};
+
+/// Acceleration of targets [begin, end), Eq. (7) plus Eq. (16). `strain` of the targets and of
+/// each source feed the strain-rate viscosity. Returns nothing; writes a_out[i].
+template <class Kernel, size_t NS>
+void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Real, 6>* target_strain, size_t begin,
+                  size_t end, const std::array<SphSource, NS>& sources, const CellGrid* wall_grid,
+                  const Vec3* wall_x, const MomentumParameters& mp, Vec3* a_out) {
+  const double support2 = kernel.support() * kernel.support();
+  const double r0_2 = mp.lj.r0 * mp.lj.r0;
+#pragma omp parallel for schedule(static)
+  for (size_t i = begin; i < end; ++i) {
+    const Vec3 xi = t.x[i];
+    const Vec3 vi = t.v[i];
+    const double rhoi = t.rho[i];
+    const double pi_r2 = t.p[i] / (rhoi * rhoi);
+    const auto& ei = target_strain[i];
+    Vec3 acc = mp.gravity;
+    for (const SphSource& s : sources) {
+      if (s.empty()) continue;
+      s.grid->for_each_candidate(xi, [&](std::uint32_t j) {
+        if (s.active && !s.active[j]) return;
+        Vec3 d = xi - s.x[j];
+        t.wrap_grid->wrap_displacement(d);
+        const double r2 = d.squaredNorm();
+        if (r2 >= support2 || r2 == 0.0) return;
+        const double r = std::sqrt(r2);
+        const Vec3 g = kernel.grad_factor(r) * d;
+        const double rhoj = s.rho[j];
+        const Vec3 vij = vi - s.v[j];
+        const double xv = d.dot(vij);
+        const double pi_ij = mp.av.pi_ij(xv, r2, mp.sound_speed, 0.5 * (rhoi + rhoj));
+        acc -= s.m[j] * (pi_r2 + s.p[j] / (rhoj * rhoj) + pi_ij) * g;
+        if (mp.viscosity > 0) {
+          if (mp.model == ViscosityModel::StrainRate) {
+            // sum_j m_j (mu eps_i / rho_i^2 + mu eps_j / rho_j^2) . grad_i W_ij
+            const double wi = mp.viscosity / (rhoi * rhoi);
+            const double wj = mp.viscosity / (rhoj * rhoj);
+            for (int a = 0; a < 3; ++a) {
+              double sum = 0.0;
+              for (int b = 0; b < 3; ++b) {
+                const size_t slot = static_cast<size_t>(strain_slot(a, b));
+                const double ej = s.strain ? s.strain[j][slot] : 0.0;
+                sum += (wi * ei[slot] + wj * ej) * g[b];
+              }
+              acc[a] += s.m[j] * sum;
+            }
+          } else {
+            // Morris, Fox & Zhu (1997): m_j (mu_i + mu_j) x_ij . grad W / (rho_i rho_j (r^2 + eta^2)) v_ij
+            acc += s.m[j] * (2.0 * mp.viscosity) * d.dot(g) / (rhoi * rhoj * (r2 + mp.eta2)) * vij;
+          }
+        }
+      });
+    }
+    if (wall_grid && !wall_grid->order().empty()) {
+      wall_grid->for_each_candidate(xi, [&](std::uint32_t w) {
+        Vec3 d = xi - wall_x[w];
+        t.wrap_grid->wrap_displacement(d);
+        const double r2 = d.squaredNorm();
+        if (r2 > r0_2 || r2 == 0.0) return;
+        acc += mp.lj.factor(std::sqrt(r2)) * d;
+      });
+    }
+    a_out[i] = acc;
+  }
+}
+
+}  // namespace ladle

@@ -1,0 +1,1 @@
+ladle_test(boundary SOURCES test_ghost_update.cpp)

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include "ladle/boundary/ghost_update.hpp"
+#include "ladle/kernels/cubic_spline.hpp"
+
+using namespace ladle;
+
+TEST(GhostVelocity, FreeSlipReversesNormalOnly) {
+  const Vec3 n(0, 1, 0), v(2.0, -3.0, 0.5);
+  EXPECT_EQ(mirror_ghost_velocity(v, n, WallCondition::FreeSlip), Vec3(2.0, 3.0, 0.5));
+}
+
+TEST(GhostVelocity, NoSlipReversesBoth) {
+  const Vec3 n(0, 0, 1), v(2.0, -3.0, 0.5);
+  EXPECT_EQ(mirror_ghost_velocity(v, n, WallCondition::NoSlip), Vec3(-2.0, 3.0, -0.5));
+}
+
+// Shepard interpolation, Eqs. (13)-(15), reproduces a linear field exactly on a symmetric
+// lattice neighbourhood, and is exact for constants anywhere.
+TEST(GhostUpdate, ShepardOfLinearAndConstantFields) {
+  const double dx = 0.01, h = 1.3 * dx;
+  CubicSpline k(h, 2);
+  std::vector<Vec3> x, v;
+  std::vector<double> rho, p, m;
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i) {
+      x.emplace_back((i + 0.5) * dx, (j + 0.5) * dx, 0);
+      v.emplace_back(1.0 + 3.0 * x.back().x(), -2.0 * x.back().y(), 0);
+      rho.push_back(1000.0);
+      p.push_back(100.0 + 5000.0 * x.back().x() - 2000.0 * x.back().y());
+      m.push_back(1000.0 * dx * dx);
+    }
+  CellGrid grid;
+  grid.configure(Vec3(-0.05, -0.05, -h), Vec3(0.17, 0.17, h), 2 * h, 2);
+  grid.build(x);
+  SphSource fluid{&grid, x.data(), v.data(), rho.data(), p.data(), m.data(), nullptr, nullptr};
+  GhostParticles g;
+  // Detecting point on a lattice node in the interior, and one off-lattice at a cell centre.
+  g.x = {Vec3(0.055, -0.005, 0), Vec3(0.06, -0.01, 0)};
+  g.detecting_point = {Vec3(0.055, 0.005 + 0.05, 0), Vec3(0.06, 0.06, 0)};
+  g.normal = {Vec3(0, 1, 0), Vec3(0, 1, 0)};
+  g.v.resize(2);
+  g.rho.resize(2);
+  g.p.resize(2);
+  g.m.resize(2);
+  g.active.resize(2);
+  g.volume = dx * dx;
+  TaitEos eos(1000.0, 40.0);
+  GhostUpdateParameters gp;
+  gp.pressure = GhostPressure::Mirror;
+  gp.wall = WallCondition::FreeSlip;
+  update_ghosts(k, g, 0, 2, fluid, grid, eos, gp);
+  for (size_t a = 0; a < 2; ++a) {
+    const Vec3 xa = g.detecting_point[a];
+    EXPECT_EQ(g.active[a], 1);
+    EXPECT_NEAR(g.rho[a], 1000.0, 1e-9);
+    EXPECT_NEAR(g.p[a], 100.0 + 5000.0 * xa.x() - 2000.0 * xa.y(), 1e-8);
+    // Free slip: tangential kept, normal reversed.
+    EXPECT_NEAR(g.v[a].x(), 1.0 + 3.0 * xa.x(), 1e-10);
+    EXPECT_NEAR(g.v[a].y(), 2.0 * xa.y(), 1e-10);
+  }
+  // Hydrostatic option adds rho g . (x_A - x_A').
+  gp.pressure = GhostPressure::Hydrostatic;
+  gp.gravity = Vec3(0, -9.81, 0);
+  update_ghosts(k, g, 0, 1, fluid, grid, eos, gp);
+  const Vec3 xa = g.detecting_point[0];
+  EXPECT_NEAR(g.p[0], 100.0 + 5000.0 * xa.x() - 2000.0 * xa.y() + 1000.0 * 9.81 * 0.06, 1e-6);
+  EXPECT_NEAR(eos.pressure(g.rho[0]), g.p[0], 1e-6);
+}

@@ -1,0 +1,1 @@
+ladle_test(kernels SOURCES test_kernels.cpp)

@@ -1,0 +1,1 @@
+ladle_test(neighbors SOURCES test_cell_grid.cpp)

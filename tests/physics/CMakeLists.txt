@@ -1,0 +1,1 @@
+ladle_test(physics SOURCES test_physics.cpp)

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// ladle-solve: runs the composite-boundary SPH fill of a case whose mold ladle-mesh has sampled.
+//
+//   ladle-mesh  data/cases/seed-high-speed.toml
+//   ladle-solve data/cases/seed-high-speed.toml            # snapshots, log.csv in <output>/run
+//   ladle-solve data/cases/seed-high-speed.toml --threads 2 --quiet
+//
+// Ctrl-C stops cleanly after writing a final snapshot. Exit codes: 0 done, 2 bad input,
+// 3 numerical instability (a diagnostic snapshot is written), 1 anything else.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "ladle/core/error.hpp"
+#include "ladle/integrate/run_output.hpp"
+#include "ladle/integrate/simulation.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};  // set by SIGINT; the run loop polls it between steps
+extern "C" void on_sigint(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ladle-solve: weakly compressible SPH fill with the composite wall (Cao, Zhou, Jiang)"};
+  std::string case_file;
+  bool quiet = false;
+  int threads = 0;
+  double end_time = 0.0;
+  app.add_option("case", case_file, "case file (TOML)")->required();
+  app.add_flag("-q,--quiet", quiet, "no progress output");
+  app.add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
+  app.add_option("--end-time", end_time, "override the case's end time, seconds");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, on_sigint);
+  try {
+    ladle::CaseConfig config = ladle::read_case(case_file);
+    if (threads > 0) config.threads = threads;
+    if (end_time > 0) config.end_time = end_time;
+    ladle::RunOptions options;
+    options.quiet = quiet;
+    options.stop = &g_stop;
+    ladle::RunResult r = ladle::run_case(config, options);
+    std::printf("ladle-solve: %s at t = %.4g s after %lld steps in %.1f s; %lld particles leaked; output in %s\n",
+                r.stop_reason.c_str(), r.time, r.steps, r.wall_seconds, r.leaked, config.run_dir().c_str());
+    return 0;
+  } catch (const ladle::InputError& e) {
+    std::fprintf(stderr, "ladle-solve: error: %s\n", e.what());
+    return ladle::kExitInputError;
+  } catch (const ladle::InstabilityError& e) {
+    std::fprintf(stderr, "ladle-solve: error: %s; diagnostic snapshot written as run/diagnostic.vtp\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ladle-solve: internal error: %s\n", e.what());
+    return 1;
+  }
+}
