@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 #include "ladle/io/case_config.hpp"
 
 namespace ladle::analysis {

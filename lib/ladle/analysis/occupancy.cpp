@@ -36,6 +36,8 @@ CavityMask cavity_mask_from_grid(const ImageGrid& grid, int dimension, const std
   m.dimension = dimension;
   m.inside.resize(f->values.size());
   for (size_t c = 0; c < f->values.size(); ++c) m.inside[c] = f->values[c] > 0.5 ? 1 : 0;
+  if (const PointField* d = grid.find("signed_distance"); d && d->components == 1 && d->values.size() == f->values.size())
+    m.distance.assign(d->values.begin(), d->values.end());
   if (m.cavity_cells() == 0) throw InputError(file, "cell field 'cavity'", "has no cavity cell");
   return m;
 }
@@ -172,9 +174,48 @@ std::vector<float> colour_field(const CavityMask& mask, const Particles& particl
   return colour;
 }
 
-std::vector<std::uint8_t> wet_cells(const CavityMask& mask, const std::vector<float>& colour, Real threshold) {
+std::vector<float> reference_colour(const CavityMask& mask, Real h) {
+  const Index n = mask.n_cells();
+  std::vector<float> ref(static_cast<size_t>(n), 0.0f);
+  const int d = mask.dimension;
+  const int reach = int(std::ceil(2.0 * h / mask.spacing));
+  const Real far = 2.0 * h + mask.spacing;
+  const Real vol = mask.cell_volume();
+  const bool have_distance = Index(mask.distance.size()) == n;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index c = 0; c < n; ++c) {
+    if (!mask.inside[size_t(c)]) continue;
+    if (have_distance && mask.distance[size_t(c)] > far) {
+      ref[size_t(c)] = 1.0f;
+      continue;
+    }
+    auto [i, j, k] = mask.ijk(c);
+    const int kr = d == 3 ? reach : 0;
+    double sum = 0;
+    for (int dk = -kr; dk <= kr; ++dk)
+      for (int dj = -reach; dj <= reach; ++dj)
+        for (int di = -reach; di <= reach; ++di) {
+          const int a = i + di, b = j + dj, e = k + dk;
+          if (a < 0 || b < 0 || e < 0 || a >= mask.cells[0] || b >= mask.cells[1] || e >= mask.cells[2]) continue;
+          if (!mask.inside[size_t(mask.index(a, b, e))]) continue;
+          const Real r = mask.spacing * std::sqrt(Real(di * di + dj * dj + dk * dk));
+          sum += vol * cubic_spline(r, h, d);
+        }
+    ref[size_t(c)] = float(sum);
+  }
+  return ref;
+}
+
+std::vector<std::uint8_t> wet_cells(const CavityMask& mask, const std::vector<float>& colour, Real threshold,
+                                    const std::vector<float>* reference) {
   std::vector<std::uint8_t> wet(colour.size(), 0);
-  for (size_t c = 0; c < colour.size(); ++c) wet[c] = (mask.inside[c] && colour[c] > threshold) ? 1 : 0;
+  for (size_t c = 0; c < colour.size(); ++c) {
+    if (!mask.inside[c]) continue;
+    Real v = colour[c];
+    // Only ever raise the colour near walls (reference < 1); the bulk keeps the plain criterion.
+    if (reference && (*reference)[c] > 0.05f && (*reference)[c] < 1.0f) v /= (*reference)[c];
+    wet[c] = v > threshold ? 1 : 0;
+  }
   return wet;
 }
 

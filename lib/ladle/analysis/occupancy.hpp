@@ -3,7 +3,8 @@
 /// Fluid occupancy of the cavity: the SPH colour function of the fluid particles sampled on the
 /// cavity mask's grid (cavity.vti, spacing dx/2, run coordinates). A cavity cell is wet where
 ///   C(x) = sum_j m_j / rho_j W(|x - x_j|, h) > 0.5
-/// with the cubic spline of Eq. (3). Mold cells are never wet and never air.
+/// with the cubic spline of Eq. (3). Mold cells are never wet and never air. Next to the mold the
+/// colour is divided by that of a full cavity (reference_colour) before the comparison.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -21,6 +22,7 @@ struct CavityMask {
   std::array<int, 3> cells = {1, 1, 1};
   int dimension = 3;
   std::vector<std::uint8_t> inside;      ///< 1 cavity, 0 mold; size n_cells()
+  std::vector<float> distance;           ///< m, signed distance to the mold (optional; empty = unknown)
 
   Index n_cells() const { return Index(cells[0]) * cells[1] * cells[2]; }
   Index index(int i, int j, int k) const { return (Index(k) * cells[1] + j) * cells[0] + i; }
@@ -65,7 +67,15 @@ Real cubic_spline(Real r, Real h, int dimension);
 /// cells). Uses a cell list of bin size 2h over the particles; parallel over cells.
 std::vector<float> colour_field(const CavityMask& mask, const Particles& particles, Real h);
 
-/// 1 where the cell is cavity and colour > threshold, else 0.
-std::vector<std::uint8_t> wet_cells(const CavityMask& mask, const std::vector<float>& colour, Real threshold = 0.5);
+/// The colour function of a completely filled cavity (the kernel integrated over the cavity
+/// cells): 1 in the bulk, about 0.5 next to a flat wall, less in corners and along edges. Cells
+/// farther than 2h + one cell from the mold (by `distance`, when known) are 1 without summing.
+std::vector<float> reference_colour(const CavityMask& mask, Real h);
+
+/// 1 where the cell is cavity and colour > threshold, else 0. With `reference` (same size), the
+/// wall-corrected colour / reference is compared instead, so the kernel's truncation at the mold
+/// wall does not leave a false dry film along walls, edges and corners.
+std::vector<std::uint8_t> wet_cells(const CavityMask& mask, const std::vector<float>& colour, Real threshold = 0.5,
+                                    const std::vector<float>* reference = nullptr);
 
 }  // namespace ladle::analysis

@@ -97,6 +97,7 @@ struct RunAnalyzer::State {
   std::vector<GatePatch> gates;
   RunAnalysis run;
   FillTimeField fill_time;
+  std::vector<float> reference;
   std::vector<double> picture_levels = {0.25, 0.5, 0.75};
   size_t next_level = 0;
   std::vector<std::uint8_t> last_wet;
@@ -141,7 +142,8 @@ void RunAnalyzer::add(double time, const Particles& particles) {
   RunAnalysis& r = s.run;
   const CavityMask& mask = r.mask;
   const auto colour = colour_field(mask, particles, r.h);
-  auto wet = wet_cells(mask, colour);
+  if (s.reference.empty()) s.reference = reference_colour(mask, r.h);
+  auto wet = wet_cells(mask, colour, 0.5, &s.reference);
   AirRegions air = find_air_regions(mask, wet, s.vents, r.dx);
   std::vector<int> ids = r.tracker.update(time, air);
   s.fill_time.add(time, wet);
@@ -175,9 +177,12 @@ void RunAnalyzer::add(double time, const Particles& particles) {
 
   if (!s.options.snapshot_dir.empty()) {
     ImageGrid img = empty_image(mask);
-    auto& occ = img.add_field("occupancy", 1, true);
-    auto& lab = img.add_field("pore_label", 1, true);
-    auto& col = img.add_field("colour", 1, false);
+    img.add_field("occupancy", 1, true);
+    img.add_field("pore_label", 1, true);
+    img.add_field("colour", 1, false);
+    auto& occ = img.fields[0];
+    auto& lab = img.fields[1];
+    auto& col = img.fields[2];  // references taken after every add_field (the vector may move)
     occ.values.resize(size_t(mask.n_cells()));
     lab.values.resize(size_t(mask.n_cells()));
     col.values.assign(colour.begin(), colour.end());
@@ -485,14 +490,17 @@ void write_run_outputs(const RunAnalysis& r, const std::filesystem::path& dir) {
   write_text_atomically(dir / "pores.csv", pores_csv(r));
   write_text_atomically(dir / "pores.json", pores_json(r));
   ImageGrid img = empty_image(r.mask);
-  auto& ft = img.add_field("fill_time", 1, false);
+  img.add_field("fill_time", 1, false);
+  img.add_field("last_to_fill", 1, true);
+  img.add_field("cavity", 1, true);
+  auto& ft = img.fields[0];
+  auto& late = img.fields[1];
+  auto& cav = img.fields[2];
   ft.values.assign(r.fill_time.begin(), r.fill_time.end());
   for (auto& v : ft.values)
     if (!std::isfinite(v)) v = -1.0;
-  auto& late = img.add_field("last_to_fill", 1, true);
   late.values.resize(r.late_label.size());
   for (size_t c = 0; c < r.late_label.size(); ++c) late.values[c] = r.late_label[c] + 1;
-  auto& cav = img.add_field("cavity", 1, true);
   cav.values.assign(r.mask.inside.begin(), r.mask.inside.end());
   img.metadata["dimension"] = std::to_string(r.dimension);
   img.metadata["dx"] = fmt("%.9g", r.dx);

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "ladle/analysis/raster.hpp"
+#include "ladle/analysis/report.hpp"
+#include "ladle/analysis/run_analysis.hpp"
+#include "synthetic.hpp"
+
+using namespace ladle;
+using namespace ladle::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+/// A 2D box filling from below at 20 mm/s with a 5 x 5 mm void in the fluid from t = 0.8 s.
+RunAnalysis synthetic_run(const fs::path& snapshots, double inlet_speed = 0.3) {
+  const Real dx = 1e-3;
+  CaseConfig c = test::box_case_2d(snapshots.parent_path());
+  c.name = "box-" + std::to_string(int(inlet_speed * 100));
+  CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.04, 0.04, 0), dx / 2, 2);
+  PostOptions o;
+  o.progress = false;
+  o.snapshot_dir = snapshots;
+  RunAnalyzer an(c, m, o);
+  for (int s = 1; s <= 20; ++s) {
+    const double t = 0.1 * s, level = std::min(0.04, 0.02 * t);
+    Particles p;
+    for (double y = 0.5 * dx; y < level; y += dx)
+      for (double x = 0.5 * dx; x < 0.04; x += dx) {
+        const bool hole = t >= 0.8 && x > 0.010 && x < 0.015 && y > 0.005 && y < 0.010;
+        if (!hole) p.add(Vec3(x, y, 0), 1000 * dx * dx, 1000, y < 2.0 * dx && std::abs(x - 0.02) < 0.0055 ? Vec3(0, inlet_speed, 0) : Vec3::Zero());
+      }
+    an.add(t, p);
+  }
+  return an.finish();
+}
+
+}  // namespace
+
+TEST(Raster, PngAndBase64) {
+  Raster r(8, 4, {10, 20, 30});
+  r.text(0, 0, "P1", {255, 0, 0}, 1);
+  const auto png = encode_png(r);
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png[1], 'P');
+  EXPECT_EQ(png[2], 'N');
+  EXPECT_EQ(base64_encode({'M', 'a', 'n'}), "TWFu");
+  EXPECT_EQ(base64_encode({'M', 'a'}), "TWE=");
+  EXPECT_EQ(base64_encode({'M'}), "TQ==");
+}
+
+TEST(Report, RunProducesAllOutputs) {
+  const fs::path dir = fs::path(testing::TempDir()) / "ladle_analysis_report" / "post";
+  fs::remove_all(dir.parent_path());
+  RunAnalysis r = synthetic_run(dir);
+  // The void is one tracked pore, trapped at the end.
+  ASSERT_EQ(r.trapped().size(), 1u);
+  const auto* pore = r.trapped()[0];
+  EXPECT_NEAR(pore->birth_time, 0.8, 1e-9);
+  EXPECT_NEAR(pore->last().region.centroid.x(), 0.0125, 0.001);
+  EXPECT_NEAR(pore->last().region.centroid.y(), 0.0075, 0.001);
+  EXPECT_GT(pore->last().region.volume, 9e-6);
+  EXPECT_LT(pore->last().region.volume, 30e-6);
+  // Gate speed: the layers above the gate move at 0.3 m/s, under the 0.5 m/s critical velocity.
+  ASSERT_EQ(r.gates.size(), 1u);
+  EXPECT_NEAR(r.gates[0].max_speed(), 0.3, 1e-9);
+  EXPECT_DOUBLE_EQ(r.gate_excess(), 0.0);
+
+  write_run_outputs(r, dir);
+  for (const char* f : {"fill.csv", "gates.csv", "pores.csv", "pores.json", "fill_time.vti", "fill_time.png",
+                        "report.html", "occupancy.pvd", "occupancy_000000.vti", "occupancy_000019.vti"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  auto j = nlohmann::json::parse(slurp(dir / "pores.json"));
+  EXPECT_EQ(j["ladle_format_version"], kFormatVersion);
+  EXPECT_EQ(j["pores"].size(), 1u);
+  EXPECT_EQ(j["summary"]["trapped_pores"], 1);
+  const std::string csv = slurp(dir / "fill.csv");
+  EXPECT_EQ(csv.rfind("# ladle_format_version", 0), 0u);
+  EXPECT_EQ(count(csv, "\n"), 22u);  // comment + header + 20 rows
+  const auto occ = read_vti(dir / "occupancy_000019.vti");
+  ASSERT_NE(occ.find("occupancy"), nullptr);
+  ASSERT_NE(occ.find("pore_label"), nullptr);
+  const auto ft = read_vti(dir / "fill_time.vti");
+  ASSERT_NE(ft.find("fill_time"), nullptr);
+
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("id=\"plot-fill\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"plot-pores\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"img-fill-time\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"table-pores\""), std::string::npos);
+  EXPECT_GE(count(html, "src=\"data:image/png;base64,"), 3u);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no external resource
+  const std::string summary = summary_table(r);
+  EXPECT_NE(summary.find("trapped pores         1"), std::string::npos) << summary;
+}
+
+TEST(Report, CompareRanksByTrappedAir) {
+  const fs::path base = fs::path(testing::TempDir()) / "ladle_analysis_compare";
+  fs::remove_all(base);
+  std::vector<RunAnalysis> runs;
+  runs.push_back(synthetic_run(base / "a" / "post", 0.7));
+  runs.push_back(synthetic_run(base / "b" / "post", 0.3));
+  EXPECT_GT(runs[0].gate_excess(), 0.19);
+  const auto order = rank_runs(runs);
+  EXPECT_EQ(order[0], 1u);  // same trapped air and fill time: less gate excess ranks first
+  const std::string html = render_compare_html(runs);
+  EXPECT_NE(html.find("id=\"table-ranking\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"plot-compare-fill\""), std::string::npos);
+  EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 2u);
+}
+
+TEST(Report, HeadlessChromiumRendersTheReport) {
+  const char* chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) GTEST_SKIP() << "no /usr/bin/chromium";
+  const fs::path dir = fs::path(testing::TempDir()) / "ladle_analysis_chromium";
+  fs::remove_all(dir);
+  RunAnalysis r = synthetic_run(dir / "post");
+  write_run_outputs(r, dir / "post");
+  const fs::path html = fs::absolute(dir / "post" / "report.html");
+  const std::string flags = std::string(chromium) +
+                            " --headless --no-sandbox --disable-gpu --disable-background-networking"
+                            " --disable-component-update --disable-sync --no-first-run --user-data-dir=" +
+                            (dir / "profile").string();
+  const std::string dom_cmd = flags + " --enable-logging=stderr --v=0 --dump-dom file://" + html.string() + " > " +
+                              (dir / "dom.html").string() + " 2> " + (dir / "dom.err").string();
+  ASSERT_EQ(std::system(dom_cmd.c_str()), 0) << slurp(dir / "dom.err");
+  const std::string dom = slurp(dir / "dom.html");
+  EXPECT_NE(dom.find("id=\"plot-fill\""), std::string::npos);
+  EXPECT_NE(dom.find("id=\"plot-pores\""), std::string::npos);
+  EXPECT_NE(dom.find("id=\"img-fill-time\""), std::string::npos);
+  for (size_t k = 1; k <= r.pictures.size(); ++k)
+    EXPECT_NE(dom.find("id=\"img-fill-" + std::to_string(k) + "\""), std::string::npos) << k;
+  EXPECT_NE(dom.find("id=\"table-pores\""), std::string::npos);
+  const std::string err = slurp(dir / "dom.err");
+  EXPECT_EQ(err.find("Uncaught"), std::string::npos) << err;
+  EXPECT_EQ(err.find("CONSOLE"), std::string::npos) << err;
+  const fs::path shot = dir / "shot.png";
+  const std::string shot_cmd = flags + " --window-size=1280,2400 --screenshot=" + shot.string() + " file://" +
+                               html.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(shot_cmd.c_str()), 0);
+  ASSERT_TRUE(fs::exists(shot));
+  const std::string png = slurp(shot);
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
