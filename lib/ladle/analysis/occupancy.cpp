@@ -182,6 +182,19 @@ std::vector<float> reference_colour(const CavityMask& mask, Real h) {
   const Real far = 2.0 * h + mask.spacing;
   const Real vol = mask.cell_volume();
   const bool have_distance = Index(mask.distance.size()) == n;
+  // Kernel weights of the cell offsets inside the support, computed once.
+  struct Offset {
+    int di, dj, dk;
+    double w;
+  };
+  std::vector<Offset> stencil;
+  const int kr = d == 3 ? reach : 0;
+  for (int dk = -kr; dk <= kr; ++dk)
+    for (int dj = -reach; dj <= reach; ++dj)
+      for (int di = -reach; di <= reach; ++di) {
+        const double w = vol * cubic_spline(mask.spacing * std::sqrt(Real(di * di + dj * dj + dk * dk)), h, d);
+        if (w > 0) stencil.push_back({di, dj, dk, w});
+      }
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index c = 0; c < n; ++c) {
     if (!mask.inside[size_t(c)]) continue;
@@ -190,17 +203,12 @@ std::vector<float> reference_colour(const CavityMask& mask, Real h) {
       continue;
     }
     auto [i, j, k] = mask.ijk(c);
-    const int kr = d == 3 ? reach : 0;
     double sum = 0;
-    for (int dk = -kr; dk <= kr; ++dk)
-      for (int dj = -reach; dj <= reach; ++dj)
-        for (int di = -reach; di <= reach; ++di) {
-          const int a = i + di, b = j + dj, e = k + dk;
-          if (a < 0 || b < 0 || e < 0 || a >= mask.cells[0] || b >= mask.cells[1] || e >= mask.cells[2]) continue;
-          if (!mask.inside[size_t(mask.index(a, b, e))]) continue;
-          const Real r = mask.spacing * std::sqrt(Real(di * di + dj * dj + dk * dk));
-          sum += vol * cubic_spline(r, h, d);
-        }
+    for (const auto& st : stencil) {
+      const int a = i + st.di, b = j + st.dj, e = k + st.dk;
+      if (a < 0 || b < 0 || e < 0 || a >= mask.cells[0] || b >= mask.cells[1] || e >= mask.cells[2]) continue;
+      if (mask.inside[size_t(mask.index(a, b, e))]) sum += st.w;
+    }
     ref[size_t(c)] = float(sum);
   }
   return ref;

@@ -53,6 +53,7 @@ std::string svg_line_plot(const PlotSpec& p) {
   if (p.reference_y) y0 = std::min(y0, *p.reference_y), y1 = std::max(y1, *p.reference_y);
   if (x0 > x1) x0 = 0, x1 = 1;
   if (y0 > y1) y0 = 0, y1 = 1;
+  if (!p.y_max) y1 += 0.05 * (y1 - y0);  // headroom
   if (p.y_min) y0 = *p.y_min;
   if (p.y_max) y1 = std::max(*p.y_max, y1);
   if (x1 - x0 < 1e-300) x1 = x0 + 1;

@@ -259,7 +259,7 @@ RunAnalysis RunAnalyzer::finish() {
       },
       markers);
   const int bw = std::max(160, std::min(field.width(), 400));
-  Raster bar = colour_bar(bw, fmt("%.3g", t0) + " S", fmt("%.3g", t1) + " S");
+  Raster bar = colour_bar(bw, fmt("%.3g", t0), fmt("%.3g", t1));  // seconds
   Raster pic(std::max(field.width(), bw), field.height() + 8 + bar.height(), {255, 255, 255});
   pic.blit(field, 0, 0);
   pic.blit(bar, 0, field.height() + 8);
