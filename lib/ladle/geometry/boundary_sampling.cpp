@@ -202,11 +202,13 @@ void classify_lattice(const SurfaceQuery& query, const Lattice& lattice, Real su
         s = 4;
       }
     }
-    if (s != 4) {
-      Real own = (g.detecting_point - c).norm();
-      Real other = (query.closest_point(g.detecting_point) - g.detecting_point).norm();
-      if (other < own * 0.999 - 1e-9 * lattice.dx) s |= 8;
-    }
+    // A mold wall thinner than the ghost layers: going on away from the wall, still within
+    // the kernel support, we come out into (another part of) the cavity.
+    for (Real t = 0.5 * lattice.dx; t <= support - d; t += 0.5 * lattice.dx)
+      if (query.inside(a - t * g.normal)) {
+        s |= 8;
+        break;
+      }
     state[idx] = s;
     slot[idx] = g;
   }

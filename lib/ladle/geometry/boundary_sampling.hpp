@@ -48,7 +48,7 @@ struct GhostCounts {
   long mirrored_outside = 0;  ///< A' = 2c - A fell outside the cavity
   long pulled_back = 0;       ///< ... and c + dx/2 normal was used instead
   long dropped = 0;           ///< ... and neither was inside: no ghost
-  long thin_wall = 0;         ///< A' lies nearer to another part of the surface than to c
+  long thin_wall = 0;         ///< cavity again behind the ghost within the support: thin mold wall
 };
 
 /// Lattice points outside the cavity closer than `support` to the surface, and the lattice

@@ -321,6 +321,21 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
   grid.metadata["dimension"] = std::to_string(dim);
   grid.metadata["dx"] = num(dx);
 
+  // Passages narrower than 3 dx hold too few fluid particles across to resolve the flow:
+  // count the wall particles whose inward ray leaves the cavity within 3 dx.
+  long narrow = 0;
+  const long nwalls = long(walls.size());
+#pragma omp parallel for reduction(+ : narrow) schedule(dynamic, 256)
+  for (long w = 0; w < nwalls; ++w)
+    for (int k = 1; k <= 6; ++k)
+      if (!query->inside(walls[size_t(w)].position + (0.5 * k) * dx * walls[size_t(w)].normal)) {
+        ++narrow;
+        break;
+      }
+  if (narrow > 0)
+    warnings.push_back(std::to_string(narrow) + " wall particles face a passage narrower than 3 dx (" +
+                       format_length(3 * dx, units) + ")");
+
   // Report.
   if (counts.mirrored_outside > 0)
     warnings.push_back(std::to_string(counts.mirrored_outside) + " detecting points fell outside the cavity: " +
@@ -328,8 +343,8 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
                        std::to_string(counts.dropped) + " ghosts dropped");
   if (counts.thin_wall > 0)
     warnings.push_back(std::to_string(counts.thin_wall) +
-                       " ghosts have a detecting point nearer to another part of the wall than to their own: the mold "
-                       "wall or a passage is thinner than the ghost layers (2h = " + format_length(support, units) + ")");
+                       " ghosts sit in a mold wall thinner than the ghost layers (2h = " + format_length(support, units) +
+                       "): the cavity lies behind them too");
   nlohmann::json& r = result.report;
   r["format_version"] = kFormatVersion;
   r["input_file"] = file;
@@ -353,6 +368,7 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
                            {"pulled_back_to_half_dx", counts.pulled_back},
                            {"ghosts_dropped", counts.dropped},
                            {"thin_wall_ghosts", counts.thin_wall}};
+  r["narrow_passage_wall_particles"] = narrow;
   r["warnings"] = warnings;
   if (log) {
     std::fprintf(log, "  %-18s %-8s %zu fluid, %zu wall (Type I), %zu ghost (Type II), %zu inlet\n", "particles", "ok",
