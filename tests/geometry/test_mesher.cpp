@@ -127,6 +127,36 @@ TEST(Mesher, Fig2LineAndCentralSymmetryIn2D) {
   EXPECT_TRUE(line_seen);
   EXPECT_TRUE(central_seen);
   EXPECT_EQ(p.count(ParticleKind::Wall), 4 * 40);
+  EXPECT_EQ(p.count(ParticleKind::Fluid), 0);
+
+  // A fluid block over the lower half (3D coordinates, projected onto the slice): the inner
+  // nodes (i + 1/2) dx of [0, 20] x [0, 10].
+  c.fluid_blocks.push_back({"pool", Vec3(-1, 0, -1) * 1e-3, Vec3(21, 10, 11) * 1e-3});
+  MeshResult with_pool = build_mesh(c);
+  Particles q = unpack(with_pool);
+  EXPECT_EQ(q.count(ParticleKind::Fluid), 20 * 10);
+  for (size_t i = 0; i < q.kind.size(); ++i)
+    if (q.kind[i] == int(ParticleKind::Fluid)) {
+      Vec3 f = q.pos[i] * 1e3;
+      EXPECT_NEAR(f.x() - std::floor(f.x()), 0.5, 1e-9);
+      EXPECT_NEAR(f.y() - std::floor(f.y()), 0.5, 1e-9);
+      EXPECT_LT(f.y(), 10.0);
+    }
+
+  // Written files read back with the contract's fields.
+  write_mesh(c, with_pool);
+  PointCloud back = read_vtp(c.mesh_dir() / "particles.vtp");
+  EXPECT_EQ(back.points.size(), with_pool.particles.points.size());
+  for (const char* f : {"kind", "gate_id", "layer", "measure"}) EXPECT_NO_THROW(back.require(f, 1, "particles.vtp"));
+  for (const char* f : {"normal", "detecting_point"}) EXPECT_NO_THROW(back.require(f, 3, "particles.vtp"));
+  EXPECT_EQ(back.metadata.at("dimension"), "2");
+  ImageGrid mask = read_vti(c.mesh_dir() / "cavity.vti");
+  ASSERT_NE(mask.find("cavity"), nullptr);
+  ASSERT_NE(mask.find("signed_distance"), nullptr);
+  long inside = 0;
+  for (double v : mask.find("cavity")->values) inside += v > 0.5;
+  EXPECT_EQ(inside, 40 * 40);  // cells of dx/2 in the 20 x 20 mm square
+  EXPECT_TRUE(std::filesystem::exists(c.mesh_dir() / "mesh_report.json"));
 }
 
 TEST(Mesher, SeedMoldDetectingPointsAreInTheCavity) {
