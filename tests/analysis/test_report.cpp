@@ -166,3 +166,34 @@ TEST(Report, HeadlessChromiumRendersTheReport) {
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
 }
+
+TEST(Report, ThreeDimensionalRunRendersSlices) {
+  const Real dx = 1e-3;
+  CaseConfig c = test::box_case_2d("/nonexistent");
+  c.dimension = 3;
+  c.slice.reset();
+  c.vents[0].min = Vec3(0, 0.0095, 0);
+  c.vents[0].max = Vec3(0.01, 0.011, 0.01);
+  c.gates[0].centre = Vec3(0.005, 0, 0.005);
+  CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.01, 0.01, 0.01), dx / 2, 3);
+  PostOptions o;
+  o.progress = false;
+  RunAnalyzer an(c, m, o);
+  for (int s = 1; s <= 4; ++s) {
+    Particles p;
+    const double level = 0.0025 * s;
+    for (double z = 0.5 * dx; z < 0.01; z += dx)
+      for (double y = 0.5 * dx; y < level; y += dx)
+        for (double x = 0.5 * dx; x < 0.01; x += dx)
+          if (!(s >= 3 && std::abs(x - 0.005) < 0.002 && std::abs(y - 0.004) < 0.002 && std::abs(z - 0.005) < 0.002))
+            p.add(Vec3(x, y, z), 1000 * dx * dx * dx, 1000);
+    an.add(0.1 * s, p);
+  }
+  RunAnalysis r = an.finish();
+  ASSERT_EQ(r.trapped().size(), 1u);
+  EXPECT_NEAR(r.trapped()[0]->last().region.centroid.z(), 0.005, 0.5e-3);
+  EXPECT_GT(r.fill_time_picture.png.size(), 100u);
+  const std::string html = render_report_html(r);
+  EXPECT_NE(html.find("mid-plane slices"), std::string::npos);
+  EXPECT_NE(summary_table(r).find("(x, y, z)"), std::string::npos);
+}

@@ -28,8 +28,7 @@ void check_options(const PostAppOptions& o) {
 int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& options, std::FILE* out) {
   check_options(options);
   const CaseConfig config = read_case(case_file);
-  const auto dir = config.post_dir();
-  ensure_writable_directory(dir, "post directory");
+  const auto dir = config.post_dir();  // created once the inputs are known to exist
   analysis::PostOptions p = to_options(options);
   if (options.write_snapshots) p.snapshot_dir = dir;
   const analysis::RunAnalysis run = analysis::analyze_case(config, p);

@@ -201,7 +201,7 @@ void RunAnalyzer::add(double time, const Particles& particles) {
     img.metadata["dx"] = fmt("%.9g", r.dx);
     char name[64];
     std::snprintf(name, sizeof name, "occupancy_%06d.vti", s.frame);
-    ensure_writable_directory(s.options.snapshot_dir, "post directory");
+    if (s.pvd.empty()) ensure_writable_directory(s.options.snapshot_dir, "post directory");
     write_vti(s.options.snapshot_dir / name, img);
     s.pvd.emplace_back(time, name);
   }
