@@ -1,2 +1,7 @@
-ladle_test(validation SOURCES test_still_water.cpp)
-target_include_directories(test_validation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Scenarios shared by the CI-size tests and the full-resolution ladle-validate.
+add_library(ladle_validation STATIC scenarios.cpp)
+target_include_directories(ladle_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ladle_validation PUBLIC ladle_core)
+ladle_test(validation SOURCES test_still_water.cpp LIBS ladle_validation)
+add_executable(ladle-validate validate_main.cpp)
+target_link_libraries(ladle-validate PRIVATE ladle_validation)

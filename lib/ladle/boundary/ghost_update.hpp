@@ -37,7 +37,7 @@ template <class Kernel>
 void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t end, const SphSource& fluid,
                    const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp) {
   const double support2 = kernel.support() * kernel.support();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t a = begin; a < end; ++a) {
     const Vec3 xa = g.detecting_point[a];
     double wsum = 0.0, psum = 0.0, rsum = 0.0;

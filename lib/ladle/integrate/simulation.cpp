@@ -128,8 +128,9 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
   auto vec3 = [](const std::vector<double>& v, size_t i) { return Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
 
   // Periodic runs drop the walls that close the periodic direction and what lies beyond it.
-  auto outside_period = [&](const Vec3& x) {
+  auto outside_period = [&](const Vec3& x, const Vec3& n) {
     if (s.periodic_axis < 0) return false;
+    if (std::abs(n[s.periodic_axis]) > 0.9) return true;  // a wall closing the periodic direction
     return x[s.periodic_axis] < s.periodic_lo || x[s.periodic_axis] >= s.periodic_hi;
   };
 
@@ -147,7 +148,7 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
     const Vec3 x = mesh.points[i];
     impl_->lo = impl_->lo.cwiseMin(x);
     impl_->hi = impl_->hi.cwiseMax(x);
-    if (outside_period(x)) continue;
+    if (static_cast<ParticleKind>(int(kind[i])) != ParticleKind::Fluid && outside_period(x, vec3(normal, i))) continue;
     switch (static_cast<ParticleKind>(int(kind[i]))) {
       case ParticleKind::Fluid: blocks.emplace_back(x, 0.0); break;
       case ParticleKind::Wall:
@@ -319,7 +320,7 @@ void Simulation::step(Real dt_cap) {
   // 1. Predictor: values at integer time n from the half step, Eq. (12) leapfrog.
   auto t0 = clock::now();
   const double half_prev = 0.5 * dt_prev_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (size_t i = 0; i < n; ++i) {
     fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a_prev[i];
     fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho_prev[i];
@@ -395,7 +396,7 @@ void Simulation::step(Real dt_cap) {
   t0 = clock::now();
   double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
   long bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
+#pragma omp parallel for schedule(static) if (n > 4096) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
   for (size_t i = 0; i < n; ++i) {
     fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a[i];
     fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho[i];
@@ -450,7 +451,7 @@ void Simulation::step(Real dt_cap) {
 
   const double dt = dt_;
   const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (size_t i = 0; i < n; ++i) {
     fluid_.v_half[i] = fluid_.v[i] + half * fluid_.a[i];
     fluid_.rho_half[i] = fluid_.rho[i] + half * fluid_.drho[i];

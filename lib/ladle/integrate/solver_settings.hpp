@@ -19,7 +19,7 @@ struct SolverSettings {
   Vec3 gravity = Vec3(0, -9.81, 0);
   WallCondition wall = WallCondition::FreeSlip;
   GhostPressure ghost_pressure = GhostPressure::Hydrostatic;
-  ViscosityModel viscosity_model = ViscosityModel::StrainRate;
+  ViscosityModel viscosity_model = ViscosityModel::Morris;
   Real lj_r0 = 0.25e-3, lj_b0 = 20.0, lj_a = 12.0, lj_b = 4.0;
   Real alpha = 0.01, beta = 0.0, eta_ratio = 0.1;
   Real cfl = 0.2;

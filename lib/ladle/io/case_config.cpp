@@ -308,7 +308,7 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   c.sound_speed = fl.quantity("sound_speed", Quantity::Velocity, 40.0);
   if (!(c.sound_speed > 0)) fl.fail("sound_speed", "must be positive");
   c.gravity = fl.vector("gravity", Quantity::Acceleration, Vec3(0, 0, -9.81));
-  c.viscosity_model = fl.choice("viscosity_model", {"strain_rate", "morris"}, "strain_rate") == "strain_rate"
+  c.viscosity_model = fl.choice("viscosity_model", {"strain_rate", "morris"}, "morris") == "strain_rate"
                           ? ViscosityModel::StrainRate
                           : ViscosityModel::Morris;
   fl.finish();

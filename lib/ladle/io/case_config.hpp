@@ -51,7 +51,9 @@ enum class GhostPressure {
   Hydrostatic,  ///< p_A = p_A' + rho_A' g . (x_A - x_A'): keeps still water still near floors
 };
 
-/// Laminar viscous term of Eq. (7).
+/// Laminar viscous term of Eq. (7). Morris is the default: the strain-rate form nests two first
+/// derivatives and decouples odd and even particle rows (12 % L2 error on plane Poiseuille flow
+/// at 16 particles across, against 1.7 % for Morris; docs/validation.md).
 enum class ViscosityModel {
   StrainRate,  ///< mu eps^{ab} / rho^2 pair sum with the shear strain rate (Eq. (7), Liu & Liu 2003)
   Morris,      ///< Morris, Fox & Zhu (1997) Eq. (8): one pass, the usual choice for channel flows
@@ -116,7 +118,7 @@ struct CaseConfig {
   Real viscosity = 1.0e-3;           ///< Pa s
   Real sound_speed = 40.0;           ///< m/s
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s2, 3D coordinates
-  ViscosityModel viscosity_model = ViscosityModel::StrainRate;
+  ViscosityModel viscosity_model = ViscosityModel::Morris;
 
   // [wall]
   WallCondition wall = WallCondition::FreeSlip;

@@ -38,7 +38,7 @@ void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t b
                              const std::array<SphSource, NS>& sources, Real* drho_out,
                              std::array<Real, 6>* strain_out) {
   const double support2 = kernel.support() * kernel.support();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t i = begin; i < end; ++i) {
     if (t.active && !t.active[i]) continue;
     const Vec3 xi = t.x[i];
@@ -93,7 +93,7 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
                   const Vec3* wall_x, const MomentumParameters& mp, Vec3* a_out) {
   const double support2 = kernel.support() * kernel.support();
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t i = begin; i < end; ++i) {
     const Vec3 xi = t.x[i];
     const Vec3 vi = t.v[i];

@@ -1,0 +1,333 @@
+// SPDX-License-Identifier: MIT
+#include "scenarios.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "ladle/integrate/simulation.hpp"
+#include "ladle/kernels/cubic_spline.hpp"
+#include "support/box_case.hpp"
+
+namespace ladle::validation {
+namespace {
+
+constexpr double kG = 9.81;
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+SolverSettings base_settings(int dim, double dx, double rho0, double c, double mu, const Vec3& g, WallCondition wall) {
+  SolverSettings s;
+  s.dimension = dim;
+  s.dx = dx;
+  s.h = 1.3 * dx;
+  s.rho0 = rho0;
+  s.sound_speed = c;
+  s.viscosity = mu;
+  s.gravity = g;
+  s.wall = wall;
+  s.lj_r0 = 0.25 * dx;
+  s.end_time = 1e9;
+  return s;
+}
+
+/// Linear interpolation of a curve (x increasing) at x.
+double interpolate(const Curve& c, double x) {
+  if (c.x.empty()) return 0;
+  if (x <= c.x.front()) return c.y.front();
+  if (x >= c.x.back()) return c.y.back();
+  auto it = std::upper_bound(c.x.begin(), c.x.end(), x);
+  size_t k = size_t(it - c.x.begin());
+  double t = (x - c.x[k - 1]) / (c.x[k] - c.x[k - 1]);
+  return c.y[k - 1] + t * (c.y[k] - c.y[k - 1]);
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> read_refdata_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read reference data " + path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header_seen) {
+      header_seen = true;
+      continue;
+    }
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void run(StillWater& w) {
+  const double t0 = now_s();
+  test::BoxCase box;
+  box.dimension = w.dimension;
+  box.dx = w.dx;
+  const double width = 0.1, thick = 0.04;
+  box.hi = Vec3(width, w.depth * 1.2, w.dimension == 3 ? thick : 0.0);
+  box.fluid_hi = Vec3(width, w.depth, w.dimension == 3 ? thick : 0.0);
+  SolverSettings s = base_settings(w.dimension, w.dx, 1000.0, 10 * std::sqrt(kG * w.depth), 1e-3,
+                                   Vec3(0, -kG, 0), w.wall);
+  s.alpha = 0.05;
+  box.support = 2 * s.h;
+  PointCloud mesh = test::make_box_particles(box);
+  ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  // Settle for 70 % of the time, then average p - p_exact per depth bin over the rest: the
+  // acoustic waves of a weakly compressible start ring on for a while.
+  std::map<long, std::pair<double, long>> bins;
+  while (sim.time() < w.t_end) {
+    sim.step();
+    if (sim.time() > 0.7 * w.t_end && sim.step_count() % 20 == 0) {
+      const auto& f = sim.fluid();
+      for (size_t i = 0; i < f.size(); ++i) {
+        long b = std::lround(f.x[i].y() / w.dx - 0.5);
+        bins[b].first += f.p[i] - s.rho0 * kG * (w.depth - f.x[i].y());
+        bins[b].second += 1;
+      }
+    }
+  }
+  w.worst_pressure_error = 0;
+  for (auto& [b, sum] : bins) {
+    const double z = (b + 0.5) * w.dx;
+    const double exact = s.rho0 * kG * (w.depth - z);
+    w.pressure_profile.x.push_back(z);
+    w.pressure_profile.y.push_back(exact + sum.first / double(sum.second));
+    w.exact_profile.x.push_back(z);
+    w.exact_profile.y.push_back(exact);
+    if (z > w.depth - 3 * w.dx) continue;
+    w.worst_pressure_error = std::max(w.worst_pressure_error, std::abs(sum.first / double(sum.second)) / exact);
+  }
+  w.max_speed_ratio = sim.diagnostics().max_speed / std::sqrt(kG * w.depth);
+  w.leaks = sim.leaks().size();
+  w.steps = sim.step_count();
+  w.wall_seconds = now_s() - t0;
+}
+
+void run(DamBreak& d) {
+  const double t0 = now_s();
+  test::BoxCase box;
+  box.dimension = d.dimension;
+  box.dx = d.dx;
+  const double depth = d.dimension == 3 ? d.a : 0.0;  // 3D: a square column a x a, height 2a
+  box.hi = Vec3(6.0 * d.a, 2.5 * d.a, depth);
+  box.fluid_hi = Vec3(d.a, 2.0 * d.a, depth);
+  const double vmax = std::sqrt(2 * kG * 2 * d.a);
+  SolverSettings s = base_settings(d.dimension, d.dx, 1000.0, 10 * vmax * 1.5, 1e-3, Vec3(0, -kG, 0), d.wall);
+  s.alpha = 0.02;
+  box.support = 2 * s.h;
+  PointCloud mesh = test::make_box_particles(box);
+  ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  CubicSpline kernel(s.h, d.dimension);
+  const double scale = std::sqrt(2 * kG / d.a);
+  const double t_end = d.t_star_end / scale;
+  double next = 0.0;
+  while (sim.time() < t_end) {
+    if (sim.time() >= next - 1e-12) {
+      // The front is the furthest point along the floor (at height dx, mid-depth in 3D) where
+      // the fluid's colour function sum m/rho W reaches 1/2, the wet/dry rule of ladle-post:
+      // single spray particles ahead of the surge do not count. At t = 0 it is x = a.
+      const auto& f = sim.fluid();
+      double front = 0;
+      for (size_t i = 0; i < f.size(); ++i) front = std::max(front, f.x[i].x());
+      const double ds = 0.25 * d.dx;
+      const Vec3 probe_base(0, d.dx, d.dimension == 3 ? 0.5 * depth : 0.0);
+      double wet_front = 0.0;
+      for (double xs = front + 2 * s.h; xs > 0; xs -= ds) {
+        const Vec3 q = probe_base + Vec3(xs, 0, 0);
+        double colour = 0;
+        for (size_t i = 0; i < f.size(); ++i) {
+          const double r = (f.x[i] - q).norm();
+          if (r < 2 * s.h) colour += f.m[i] / f.rho[i] * kernel.w(r);
+        }
+        if (colour >= 0.5) {
+          wet_front = xs;
+          break;
+        }
+      }
+      d.front.x.push_back(sim.time() * scale);
+      d.front.y.push_back(wet_front / d.a);
+      next += 0.02 / scale;
+    }
+    sim.step(next - sim.time());
+  }
+  auto rms = [&](const std::vector<std::pair<double, double>>& ref) {
+    double sum = 0;
+    int n = 0;
+    for (auto [T, z] : ref) {
+      if (T > d.t_star_end || T <= 0) continue;
+      const double e = (interpolate(d.front, T) - z) / z;
+      sum += e * e;
+      ++n;
+    }
+    return n ? std::sqrt(sum / n) : 0.0;
+  };
+  std::vector<std::pair<double, double>> pysph, lethe;
+  for (auto& r : read_refdata_csv(d.refdata + "/dambreak/martin_moyce_1952_surge_front_pysph.csv"))
+    if (std::abs(r[1] - 0.05715) < 1e-6) pysph.emplace_back(r[2], r[3]);
+  for (auto& r : read_refdata_csv(d.refdata + "/dambreak/martin_moyce_1952_surge_front_lethe.csv"))
+    lethe.emplace_back(r[0], r[1]);
+  d.rms_pysph = rms(pysph);
+  d.rms_lethe = rms(lethe);
+  d.leaks = sim.leaks().size();
+  d.steps = sim.step_count();
+  d.wall_seconds = now_s() - t0;
+}
+
+double poiseuille_series(double y, double t, double L, double nu, double F) {
+  double u = F * y * (L - y) / (2 * nu);
+  for (int n = 1; n < 200; n += 2) {
+    const double k = n * std::numbers::pi / L;
+    u -= 4 * F * L * L / (nu * std::pow(std::numbers::pi, 3) * n * n * n) * std::sin(k * y) * std::exp(-k * k * nu * t);
+  }
+  return u;
+}
+
+void run(Poiseuille& p) {
+  const double t0 = now_s();
+  test::BoxCase box;
+  box.dimension = 2;
+  box.dx = p.dx;
+  const double length = 10 * p.dx;
+  box.hi = Vec3(length, p.width, 0);
+  box.fluid_hi = box.hi;
+  box.periodic_axis = 0;
+  const double umax = p.force * p.width * p.width / (8 * p.nu);
+  SolverSettings s = base_settings(2, p.dx, 1000.0, std::max(10 * umax, 1e-3), p.nu * 1000.0,
+                                   Vec3(p.force, 0, 0), WallCondition::NoSlip);
+  s.alpha = 0.0;
+  s.viscosity_model = p.model;
+  s.periodic_axis = 0;
+  s.periodic_lo = 0;
+  s.periodic_hi = length;
+  box.support = 2 * s.h;
+  PointCloud mesh = test::make_box_particles(box);
+  ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  const int rows = int(std::lround(p.width / p.dx));
+  auto profile_error = [&](double t, Curve* out, Curve* exact) {
+    std::vector<double> sum(size_t(rows), 0.0);
+    std::vector<int> count(size_t(rows), 0);
+    const auto& f = sim.fluid();
+    for (size_t i = 0; i < f.size(); ++i) {
+      int r = std::clamp(int(std::floor(f.x[i].y() / p.dx)), 0, rows - 1);
+      sum[size_t(r)] += f.v[i].x();
+      count[size_t(r)] += 1;
+    }
+    double num = 0, den = 0;
+    for (int r = 0; r < rows; ++r) {
+      const double y = (r + 0.5) * p.dx;
+      const double u = count[size_t(r)] ? sum[size_t(r)] / count[size_t(r)] : 0.0;
+      const double ue = poiseuille_series(y, t, p.width, p.nu, p.force);
+      num += (u - ue) * (u - ue);
+      den += ue * ue;
+      if (out) {
+        out->x.push_back(y);
+        out->y.push_back(u);
+        exact->x.push_back(y);
+        exact->y.push_back(ue);
+      }
+    }
+    return std::sqrt(num / den);
+  };
+  const double tau = p.width * p.width / p.nu;
+  p.startup_times = {0.01 * tau, 0.02 * tau, 0.05 * tau, 0.1 * tau};
+  size_t next = 0;
+  while (sim.time() < p.t_end) {
+    double target = next < p.startup_times.size() ? p.startup_times[next] : p.t_end;
+    sim.step(target - sim.time());
+    if (next < p.startup_times.size() && sim.time() >= p.startup_times[next] - 1e-12) {
+      p.startup_worst_l2 = std::max(p.startup_worst_l2, profile_error(sim.time(), nullptr, nullptr));
+      ++next;
+    }
+  }
+  p.l2_error = profile_error(sim.time(), &p.profile, &p.exact);
+  p.leaks = sim.leaks().size();
+  p.steps = sim.step_count();
+  p.wall_seconds = now_s() - t0;
+}
+
+void run(Lobovsky& l) {
+  const double t0 = now_s();
+  test::BoxCase box;
+  box.dimension = 2;
+  box.dx = l.dx;
+  box.hi = Vec3(1.61, 0.6, 0);
+  box.fluid_hi = Vec3(0.6, l.H, 0);
+  const double rho0 = 997.0;
+  SolverSettings s = base_settings(2, l.dx, rho0, 10 * 2 * std::sqrt(kG * l.H), 1e-3, Vec3(0, -kG, 0), l.wall);
+  s.alpha = 0.02;
+  box.support = 2 * s.h;
+  PointCloud mesh = test::make_box_particles(box);
+  ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  const double scale = std::sqrt(kG / l.H);
+  const double t_end = l.t_star_end / scale;
+  // Sensor 2: 15 mm above the floor on the right wall; sampled by Shepard interpolation
+  // of the fluid pressure at a point h inside the wall.
+  const Vec3 sensor(1.61 - s.h, 0.015, 0);
+  CubicSpline kernel(s.h, 2);
+  double next = 0;
+  const double interval = 0.002 / scale * 0.5;
+  while (sim.time() < t_end) {
+    sim.step(next - sim.time() > 0 ? next - sim.time() : 1e300);
+    if (sim.time() >= next - 1e-12) {
+      double wsum = 0, psum = 0;
+      const auto& f = sim.fluid();
+      for (size_t i = 0; i < f.size(); ++i) {
+        const double r = (f.x[i] - sensor).norm();
+        if (r >= 2 * s.h) continue;
+        const double w = f.m[i] / f.rho[i] * kernel.w(r);
+        wsum += w;
+        psum += w * f.p[i];
+      }
+      l.pressure.x.push_back(sim.time() * scale);
+      l.pressure.y.push_back(wsum > 0.05 ? psum / wsum / (rho0 * kG * l.H) : 0.0);
+      next += interval;
+    }
+  }
+  // First impact: the largest value within 0.4 of the first rise above 0.3.
+  auto first_peak = [](const std::vector<double>& t, const std::vector<double>& p, double& tp, double& pp) {
+    size_t start = 0;
+    while (start < p.size() && p[start] < 0.3) ++start;
+    tp = 0;
+    pp = 0;
+    for (size_t k = start; k < p.size() && t[k] < (start < t.size() ? t[start] : 0) + 0.4; ++k)
+      if (p[k] > pp) {
+        pp = p[k];
+        tp = t[k];
+      }
+  };
+  first_peak(l.pressure.x, l.pressure.y, l.peak_time, l.peak_pressure);
+  std::vector<double> rt, rmed, rlo, rhi;
+  for (auto& r : read_refdata_csv(l.refdata + "/dambreak/lobovsky_2014_H300_sensor2_pressure_percentiles.csv")) {
+    rt.push_back(r[0]);
+    rlo.push_back(r[1]);
+    rmed.push_back(r[2]);
+    rhi.push_back(r[3]);
+  }
+  first_peak(rt, rmed, l.ref_peak_time, l.ref_peak_median);
+  // The band at the median's peak: the 2.5 % and 97.5 % peaks within the same window.
+  double t_dummy;
+  first_peak(rt, rlo, t_dummy, l.ref_band_low);
+  first_peak(rt, rhi, t_dummy, l.ref_band_high);
+  l.leaks = sim.leaks().size();
+  l.steps = sim.step_count();
+  l.wall_seconds = now_s() - t0;
+}
+
+}  // namespace ladle::validation

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Validation scenarios shared by the CI-size GoogleTests and the full-resolution
+/// `ladle-validate` (scripts/validate). Each returns its measured curves and error figures.
+#include <string>
+#include <vector>
+
+#include "ladle/io/case_config.hpp"
+
+namespace ladle::validation {
+
+/// Reference series read from ../shared/refdata (columns as named in each file's header).
+std::vector<std::vector<double>> read_refdata_csv(const std::string& path);
+
+struct Curve {
+  std::vector<double> x, y;
+};
+
+struct StillWater {
+  int dimension = 2;
+  double dx = 0.004, depth = 0.1, t_end = 1.0;
+  WallCondition wall = WallCondition::FreeSlip;
+  // results
+  Curve pressure_profile;       ///< x: height z (m), y: time-averaged p (Pa)
+  Curve exact_profile;          ///< rho g (H - z)
+  double worst_pressure_error = 0;  ///< max over depth bins below the top 3 dx, relative
+  double max_speed_ratio = 0;   ///< max speed / sqrt(g H) at the end
+  size_t leaks = 0;
+  long long steps = 0;
+  double wall_seconds = 0;
+};
+void run(StillWater& s);
+
+struct DamBreak {
+  int dimension = 2;
+  double a = 0.05715;           ///< column width, m (Martin & Moyce 2.25 in); height 2a
+  double dx = 0.05715 / 20;
+  double t_star_end = 3.0;      ///< T = t sqrt(2 g / a)
+  WallCondition wall = WallCondition::FreeSlip;
+  std::string refdata;          ///< folder ../shared/refdata
+  Curve front;                  ///< x: T, y: Z/a
+  double rms_pysph = 0, rms_lethe = 0;  ///< relative RMS of Z/a against each digitisation, T <= t_star_end
+  size_t leaks = 0;
+  long long steps = 0;
+  double wall_seconds = 0;
+};
+void run(DamBreak& d);
+
+struct Poiseuille {
+  double width = 1e-3;          ///< channel width L, m
+  double dx = 1e-3 / 20;
+  double nu = 1e-6;             ///< kinematic viscosity, m2/s
+  double force = 1e-4;          ///< body force, m/s2
+  double t_end = 1.0;
+  ViscosityModel model = ViscosityModel::Morris;
+  Curve profile, exact;         ///< x: y (m), y: u (m/s) at t_end
+  double l2_error = 0;          ///< steady profile, relative L2
+  std::vector<double> startup_times;
+  double startup_worst_l2 = 0;  ///< worst relative L2 against the Morris series at the start-up times
+  size_t leaks = 0;
+  long long steps = 0;
+  double wall_seconds = 0;
+};
+/// Morris, Fox & Zhu (1997) Eq. (21): start-up of body-force-driven plane Poiseuille flow.
+double poiseuille_series(double y, double t, double L, double nu, double F);
+void run(Poiseuille& p);
+
+struct Lobovsky {
+  double dx = 0.01;
+  double H = 0.3;
+  double t_star_end = 2.5;      ///< t sqrt(g / H); the first impact is near 2.4 here
+  WallCondition wall = WallCondition::FreeSlip;
+  std::string refdata;
+  Curve pressure;               ///< x: t sqrt(g/H), y: p / (rho g H) at sensor 2
+  double peak_time = 0, peak_pressure = 0;        ///< first impact, simulation
+  double ref_peak_time = 0, ref_peak_median = 0;  ///< experiment median
+  double ref_band_low = 0, ref_band_high = 0;     ///< 2.5 % / 97.5 % at the median's peak
+  size_t leaks = 0;
+  long long steps = 0;
+  double wall_seconds = 0;
+};
+void run(Lobovsky& l);
+
+}  // namespace ladle::validation

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// ladle-validate OUT_DIR REFDATA [--quick]: the full-resolution validation runs of
+// scripts/validate. Writes one CSV per curve and validation.json with the error figures.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios.hpp"
+
+using namespace ladle;
+using namespace ladle::validation;
+
+namespace {
+void write_curves(const std::filesystem::path& path, const std::string& header,
+                  const std::vector<const Curve*>& curves) {
+  std::ofstream out(path);
+  out << header << "\n";
+  size_t n = 0;
+  for (auto* c : curves) n = std::max(n, c->x.size());
+  for (size_t k = 0; k < n; ++k) {
+    for (size_t c = 0; c < curves.size(); ++c) {
+      if (c) out << ",";
+      if (k < curves[c]->x.size()) out << curves[c]->x[k] << "," << curves[c]->y[k];
+      else out << ",";
+    }
+    out << "\n";
+  }
+}
+const char* wall_name(WallCondition w) { return w == WallCondition::FreeSlip ? "free_slip" : "no_slip"; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: ladle-validate OUT_DIR REFDATA_DIR [--quick]\n");
+    return 2;
+  }
+  const std::filesystem::path out = argv[1];
+  const std::string refdata = argv[2];
+  const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
+  std::filesystem::create_directories(out);
+  nlohmann::json j;
+  for (WallCondition wall : {WallCondition::FreeSlip, WallCondition::NoSlip}) {
+    const std::string wn = wall_name(wall);
+    for (int dim : {2, 3}) {
+      StillWater w;
+      w.dimension = dim;
+      w.wall = wall;
+      w.dx = dim == 2 ? (quick ? 0.004 : 0.002) : (quick ? 0.01 : 0.005);
+      w.depth = dim == 2 ? 0.1 : 0.08;
+      w.t_end = dim == 2 ? 1.0 : 0.6;
+      run(w);
+      std::fprintf(stderr, "still water %dD %s: worst pressure error %.4f, max speed ratio %.5f, leaks %zu (%.0f s)\n",
+                   dim, wn.c_str(), w.worst_pressure_error, w.max_speed_ratio, w.leaks, w.wall_seconds);
+      std::string key = "still_water_" + std::to_string(dim) + "d_" + wn;
+      j[key] = {{"dx", w.dx}, {"worst_pressure_error", w.worst_pressure_error}, {"max_speed_ratio", w.max_speed_ratio},
+                {"leaks", w.leaks}, {"steps", w.steps}, {"wall_seconds", w.wall_seconds}};
+      write_curves(out / (key + ".csv"), "z_m,p_sim_Pa,z_m,p_exact_Pa", {&w.pressure_profile, &w.exact_profile});
+    }
+    DamBreak d;
+    d.refdata = refdata;
+    d.wall = wall;
+    d.dx = d.a / (quick ? 16 : 40);
+    run(d);
+    std::fprintf(stderr, "dam break 2D %s: RMS vs PySPH %.4f, vs Lethe %.4f, leaks %zu (%.0f s)\n", wn.c_str(),
+                 d.rms_pysph, d.rms_lethe, d.leaks, d.wall_seconds);
+    j["dam_break_2d_" + wn] = {{"dx", d.dx}, {"rms_pysph", d.rms_pysph}, {"rms_lethe", d.rms_lethe}, {"leaks", d.leaks},
+                               {"steps", d.steps}, {"wall_seconds", d.wall_seconds}};
+    write_curves(out / ("dam_break_2d_" + wn + ".csv"), "T,Z_over_a", {&d.front});
+    DamBreak d3;
+    d3.refdata = refdata;
+    d3.wall = wall;
+    d3.dimension = 3;
+    d3.dx = d3.a / (quick ? 8 : 16);
+    run(d3);
+    std::fprintf(stderr, "dam break 3D %s: RMS vs PySPH %.4f, vs Lethe %.4f, leaks %zu (%.0f s)\n", wn.c_str(),
+                 d3.rms_pysph, d3.rms_lethe, d3.leaks, d3.wall_seconds);
+    j["dam_break_3d_" + wn] = {{"dx", d3.dx}, {"rms_pysph", d3.rms_pysph}, {"rms_lethe", d3.rms_lethe},
+                               {"leaks", d3.leaks}, {"steps", d3.steps}, {"wall_seconds", d3.wall_seconds}};
+    write_curves(out / ("dam_break_3d_" + wn + ".csv"), "T,Z_over_a", {&d3.front});
+    Lobovsky l;
+    l.refdata = refdata;
+    l.wall = wall;
+    l.dx = quick ? 0.01 : 0.005;
+    l.t_star_end = 3.0;
+    run(l);
+    std::fprintf(stderr, "Lobovsky %s: first peak %.3f at t* %.3f; experiment median %.3f at %.3f, band [%.3f, %.3f] (%.0f s)\n",
+                 wn.c_str(), l.peak_pressure, l.peak_time, l.ref_peak_median, l.ref_peak_time, l.ref_band_low,
+                 l.ref_band_high, l.wall_seconds);
+    j["lobovsky_" + wn] = {{"dx", l.dx}, {"peak_pressure", l.peak_pressure}, {"peak_time", l.peak_time},
+                           {"ref_peak_median", l.ref_peak_median}, {"ref_peak_time", l.ref_peak_time},
+                           {"ref_band_low", l.ref_band_low}, {"ref_band_high", l.ref_band_high},
+                           {"leaks", l.leaks}, {"steps", l.steps}, {"wall_seconds", l.wall_seconds}};
+    write_curves(out / ("lobovsky_" + wn + ".csv"), "t_star,p_star", {&l.pressure});
+  }
+  for (ViscosityModel m : {ViscosityModel::StrainRate, ViscosityModel::Morris}) {
+    Poiseuille p;
+    p.model = m;
+    p.dx = p.width / (quick ? 16 : 32);
+    run(p);
+    const std::string mn = m == ViscosityModel::StrainRate ? "strain_rate" : "morris";
+    std::fprintf(stderr, "Poiseuille (%s): steady L2 %.4f, start-up worst L2 %.4f (%.0f s)\n", mn.c_str(), p.l2_error,
+                 p.startup_worst_l2, p.wall_seconds);
+    j["poiseuille_" + mn] = {{"dx", p.dx}, {"l2_error", p.l2_error}, {"startup_worst_l2", p.startup_worst_l2},
+                             {"leaks", p.leaks}, {"steps", p.steps}, {"wall_seconds", p.wall_seconds}};
+    write_curves(out / ("poiseuille_" + mn + ".csv"), "y_m,u_sim,y_m,u_exact", {&p.profile, &p.exact});
+  }
+  std::ofstream(out / "validation.json") << j.dump(2) << "\n";
+  return 0;
+}
