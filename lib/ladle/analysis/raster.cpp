@@ -167,7 +167,9 @@ Raster render_cells(const CavityMask& mask, const std::function<Rgb(Index)>& cel
   std::vector<Raster> parts;
   for (const auto& s : slices) {
     const int nu = mask.cells[s.u], nv = mask.cells[s.v];
-    const double scale = std::min(8.0, double(max_side) / std::max(nu, nv));
+    // Whole pixels per cell where the grid fits (crisp cells), else a fractional downsample.
+    double scale = double(max_side) / std::max(nu, nv);
+    scale = scale >= 1.0 ? std::min(8.0, std::floor(scale)) : scale;
     const int W = std::max(1, int(std::lround(nu * scale))), H = std::max(1, int(std::lround(nv * scale)));
     Raster r(W, H, {255, 255, 255});
     for (int py = 0; py < H; ++py)

@@ -54,10 +54,10 @@ struct Marker {
 };
 
 /// Draws a per-cell colour over the mask's grid: 2D the grid itself (y up), 3D the mid-plane
-/// slices normal to z, y and x side by side. The picture is scaled to at most `max_side` pixels
-/// per slice (nearest cell). Markers are projected onto every slice.
+/// slices normal to z, y and x side by side. Each slice is scaled to at most `max_side` pixels
+/// (a whole number of pixels per cell where the grid fits, else nearest-cell downsampling). Markers are projected onto every slice.
 Raster render_cells(const CavityMask& mask, const std::function<Rgb(Index)>& cell_colour,
-                    const std::vector<Marker>& markers = {}, int max_side = 560);
+                    const std::vector<Marker>& markers = {}, int max_side = 640);
 
 /// A horizontal colour bar with its end values, for a field picture's legend.
 Raster colour_bar(int width, const std::string& low, const std::string& high);
