@@ -191,3 +191,12 @@ TEST_F(PostCli, MissingCaseFileIsAnInputError) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("ladle-post: error: ", 0), 0u) << r.err;
 }
+
+TEST_F(PostCli, UsageErrorsAreOneLine) {
+  for (const std::string args : {"", "--compare only-one.toml", "--no-such-option x.toml"}) {
+    Result r = run(args, base);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(r.err.rfind("ladle-post: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}

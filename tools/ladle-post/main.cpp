@@ -26,8 +26,12 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet,-q", opt.quiet, "print nothing but errors");
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : ladle::kExitInputError;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help-all and the like
+    std::fprintf(stderr, "ladle-post: error: %s (see --help)\n", e.what());
+    return ladle::kExitInputError;
   }
   opt.write_snapshots = !no_snapshots;
   try {
@@ -36,8 +40,8 @@ int main(int argc, char** argv) {
       files.insert(files.end(), cases.begin(), cases.end());
       return ladle::run_compare_app(files, output, opt, stdout);
     }
-    if (cases.size() != 1) throw ladle::InputError("ladle-post", "", "give one case file, or --compare A.toml B.toml ... --output DIR");
-    if (!output.empty()) throw ladle::InputError("--output", "", "only used with --compare (a run's outputs go to its post directory)");
+    if (cases.size() != 1) throw ladle::InputError("give one case file, or --compare A.toml B.toml ... --output DIR");
+    if (!output.empty()) throw ladle::InputError("--output", "", "is only used with --compare (a run's outputs go to its post directory)");
     return ladle::run_post_app(cases[0], opt, stdout);
   } catch (const ladle::InputError& e) {
     std::fprintf(stderr, "ladle-post: error: %s\n", e.what());
