@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "ladle/core/error.hpp"
+#include "ladle/kernels/cubic_spline.hpp"
 
 namespace ladle::analysis {
 
@@ -96,17 +97,7 @@ Particles particles_from_cloud(const PointCloud& cloud, const std::string& file)
   return p;
 }
 
-Real cubic_spline(Real r, Real h, int dimension) {
-  const Real q = r / h;
-  const Real alpha = dimension == 2 ? 15.0 / (7.0 * std::numbers::pi * h * h)
-                                    : 3.0 / (2.0 * std::numbers::pi * h * h * h);
-  if (q < 1.0) return alpha * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
-  if (q < 2.0) {
-    const Real t = 2.0 - q;
-    return alpha * t * t * t / 6.0;
-  }
-  return 0.0;
-}
+Real cubic_spline(Real r, Real h, int dimension) { return CubicSpline(h, dimension).w(r); }
 
 std::vector<float> colour_field(const CavityMask& mask, const Particles& particles, Real h) {
   std::vector<float> colour(size_t(mask.n_cells()), 0.0f);
@@ -142,6 +133,7 @@ std::vector<float> colour_field(const CavityMask& mask, const Particles& particl
     for (size_t n = 0; n < fluid.size(); ++n) sorted[size_t(fillp[size_t(bin_index[n])]++)] = fluid[n];
   }
   const Real support2 = bin * bin;
+  const CubicSpline kernel(h, d);
   const Index ncell = mask.n_cells();
 #pragma omp parallel for schedule(dynamic, 1024)
   for (Index c = 0; c < ncell; ++c) {
@@ -166,7 +158,7 @@ std::vector<float> colour_field(const CavityMask& mask, const Particles& particl
             if (d == 2) r.z() = 0.0;
             const Real r2 = r.squaredNorm();
             if (r2 >= support2) continue;
-            sum += particles.volume[j] * cubic_spline(std::sqrt(r2), h, d);
+            sum += particles.volume[j] * kernel.w(std::sqrt(r2));
           }
         }
     colour[size_t(c)] = float(sum);

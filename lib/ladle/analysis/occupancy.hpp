@@ -60,7 +60,8 @@ struct Particles {
 /// Fluid (kind 0) and inlet (kind 3) particles of a solver snapshot; InputError on missing fields.
 Particles particles_from_cloud(const PointCloud& cloud, const std::string& file);
 
-/// Cubic spline kernel, Eq. (3): W(q) with q = r/h, normalised in `dimension` (2 or 3).
+/// Cubic spline kernel, Eq. (3): W(q) with q = r/h, normalised in `dimension` (2 or 3)
+/// (ladle/kernels/cubic_spline.hpp, the solver's kernel).
 Real cubic_spline(Real r, Real h, int dimension);
 
 /// Colour function of the fluid particles (kind 0) at every cavity cell centre (0 in mold
