@@ -13,7 +13,7 @@ function(ladle_test module)
   gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core io kernels neighbors physics boundary integrate geometry analysis validation tools)
+foreach(module core io kernels neighbors physics boundary inlet integrate geometry analysis validation tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

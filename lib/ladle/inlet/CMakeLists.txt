@@ -1,1 +1,1 @@
-# sources of ladle/inlet are added here
+target_sources(ladle_core PRIVATE gate_inlet.cpp)

@@ -194,7 +194,7 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
     j["gates"].push_back({{"name", g.name},
                           {"injected_volume", g.injected_volume()},
                           {"scheduled_volume", g.scheduled_volume},
-                          {"layer_volume", double(g.front_layer.size()) * std::pow(config.dx, config.dimension)}});
+                          {"layer_volume", g.layer_volume()}});
   const auto& pt = sim.phase_times();
   j["phase_seconds"] = {{"predict", pt.predict}, {"sort", pt.sort},         {"ghosts", pt.ghosts},
                         {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet}};

@@ -28,10 +28,6 @@ std::string_view limit_name(TimeStepLimit l) {
   return "?";
 }
 
-Real GateInlet::injected_volume() const {
-  return Real(layers_converted) * Real(front_layer.size()) * std::pow(dx, dimension);
-}
-
 SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   SolverSettings s;
   s.dimension = c.dimension;
@@ -52,6 +48,7 @@ SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   s.alpha = c.alpha_viscosity;
   s.beta = c.beta_viscosity;
   s.eta_ratio = c.eta_ratio;
+  s.density_diffusion = c.density_diffusion;
   s.cfl = c.cfl;
   s.periodic_axis = c.periodic_axis;
   s.start_time = c.start_time;
@@ -296,9 +293,10 @@ template <class Kernel>
 struct StepKernels {
   static void rates(const Kernel& k, FluidParticles& f, GhostParticles& g, const std::array<SphSource, 3>& sources,
                     const CellGrid& fluid_grid, const CellGrid& wall_grid, const WallParticles& walls,
-                    const MomentumParameters& mp, bool need_strain) {
+                    const MomentumParameters& mp, bool need_strain, DensityDiffusion diffusion) {
     SphTargets ft{&fluid_grid, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr};
-    density_rate_and_strain(k, ft, 0, f.size(), sources, f.drho.data(), need_strain ? f.strain.data() : nullptr);
+    density_rate_and_strain(k, ft, 0, f.size(), sources, f.drho.data(), need_strain ? f.strain.data() : nullptr,
+                            diffusion);
     if (need_strain && g.size() > 0) {
       SphTargets gt{&fluid_grid, g.x.data(), g.v.data(), g.rho.data(), g.p.data(), g.m.data(), g.active.data()};
       density_rate_and_strain(k, gt, 0, g.size(), sources, nullptr, g.strain.data());
@@ -333,22 +331,8 @@ void Simulation::step(Real dt_cap) {
   im.fluid_grid.build(fluid_.x);
   fluid_.permute(im.fluid_grid.order());
   im.fluid_grid.build(fluid_.x);
-  // Inlet particles: positions follow from each gate's travelled distance.
-  inlet_.x.clear();
-  inlet_.v.clear();
-  inlet_.gate.clear();
-  inlet_.layer.clear();
-  for (size_t g = 0; g < gates_.size(); ++g) {
-    const GateInlet& gate = gates_[g];
-    const Vec3 vel = gate.schedule.speed(time_, gate.open_area) * gate.normal;
-    for (int k = 0; k < 4; ++k)
-      for (const Vec3& p0 : gate.front_layer) {
-        inlet_.x.push_back(p0 + (gate.travelled - k * s.dx) * gate.normal);
-        inlet_.v.push_back(vel);
-        inlet_.gate.push_back(int(g));
-        inlet_.layer.push_back(k);
-      }
-  }
+  // Inlet particles: positions follow from each gate's travelled distance (section 2.4).
+  place_inlet_particles(gates_, time_, inlet_);
   im.inlet_rho.assign(inlet_.size(), s.rho0);
   im.inlet_p.assign(inlet_.size(), 0.0);
   im.inlet_m.assign(inlet_.size(), s.rho0 * volume);
@@ -385,11 +369,13 @@ void Simulation::step(Real dt_cap) {
   mp.lj = LennardJones{s.lj_r0, s.lj_b0, s.lj_a, s.lj_b};
   mp.eta2 = 0.01 * s.h * s.h;
   const bool need_strain = s.viscosity > 0 && s.viscosity_model == ViscosityModel::StrainRate;
+  const DensityDiffusion diffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, 0.01 * s.h * s.h};
   if (s.kernel == KernelChoice::CubicSpline)
-    StepKernels<CubicSpline>::rates(cubic, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp, need_strain);
+    StepKernels<CubicSpline>::rates(cubic, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp, need_strain,
+                                    diffusion);
   else
     StepKernels<WendlandC2>::rates(wendland, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp,
-                                   need_strain);
+                                   need_strain, diffusion);
   times_.rates += seconds_since(t0);
 
   // 5. Corrector for time n, diagnostics, time step, kick and drift.
@@ -431,7 +417,7 @@ void Simulation::step(Real dt_cap) {
   }
 
   double vmax_inlet = 0.0;
-  for (const auto& g : gates_) vmax_inlet = std::max(vmax_inlet, g.schedule.speed(time_, g.open_area));
+  for (const auto& g : gates_) vmax_inlet = std::max(vmax_inlet, g.speed(time_));
   const double vmax = std::max(diag_.max_speed, vmax_inlet);
   const double dt_cfl = s.cfl * s.h / (s.sound_speed + vmax);
   const double dt_force = amax2 > 0 ? 0.25 * std::sqrt(s.h / std::sqrt(amax2)) : 1e300;
@@ -467,23 +453,10 @@ void Simulation::step(Real dt_cap) {
 
   // 6. Inlets advance; each layer that has moved dx past its place becomes fluid (section 2.4).
   t0 = clock::now();
-  for (size_t g = 0; g < gates_.size(); ++g) {
-    GateInlet& gate = gates_[g];
-    const double v0 = gate.schedule.speed(time_ - dt, gate.open_area);
-    const double v1 = gate.schedule.speed(time_, gate.open_area);
-    gate.travelled += 0.5 * (v0 + v1) * dt;
-    gate.scheduled_volume += 0.5 * (v0 + v1) * dt * gate.open_area;
-    while (gate.travelled >= s.dx) {
-      gate.travelled -= s.dx;
-      const Vec3 vel = v1 * gate.normal;
-      for (const Vec3& p0 : gate.front_layer) {
-        const Vec3 x = p0 + (gate.travelled + s.dx) * gate.normal;
-        size_t i = fluid_.push(x, vel, s.rho0, s.rho0 * volume, next_id_++);
-        fluid_.p[i] = 0.0;
-      }
-      ++gate.layers_converted;
-    }
-  }
+  for (GateInlet& gate : gates_)
+    advance_gate(gate, time_ - dt, dt, [&](const Vec3& x, const Vec3& vel) {
+      fluid_.push(x, vel, s.rho0, s.rho0 * volume, next_id_++);
+    });
   // Leaks: fluid through the mold wall (signed distance below -r0, beyond the reach of the
   // Lennard-Jones wall) or out of the domain is removed and recorded, never lost silently.
   const double leak_depth = -s.lj_r0;

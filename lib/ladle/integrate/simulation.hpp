@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ladle/inlet/gate_inlet.hpp"
 #include "ladle/integrate/solver_settings.hpp"
 #include "ladle/io/point_cloud.hpp"
 #include "ladle/neighbors/cell_grid.hpp"
@@ -27,21 +28,6 @@ struct Leak {
   std::int64_t id;
   Vec3 position;
   Vec3 velocity;
-};
-
-/// Per-gate inlet state (section 2.4).
-struct GateInlet {
-  std::string name;
-  Vec3 normal = Vec3::Zero();          ///< run coordinates, into the cavity
-  std::vector<Vec3> front_layer;       ///< positions of layer 0 when freshly placed (dx/2 behind the plane)
-  Real open_area = 0.0;                ///< m2 (3D) or m (2D): particles per layer * dx^(d-1)
-  FlowSchedule schedule;
-  Real travelled = 0.0;                ///< m, distance the front layer moved since its placement
-  std::int64_t layers_converted = 0;
-  Real injected_volume() const;        ///< m3 (3D) or m2 (2D) turned into fluid so far
-  Real scheduled_volume = 0.0;         ///< integral of speed * area over time so far
-  Real dx = 0.0;
-  int dimension = 2;
 };
 
 enum class TimeStepLimit { Cfl, Force, Viscous, Output };

@@ -22,6 +22,7 @@ struct SolverSettings {
   ViscosityModel viscosity_model = ViscosityModel::Morris;
   Real lj_r0 = 0.25e-3, lj_b0 = 20.0, lj_a = 12.0, lj_b = 4.0;
   Real alpha = 0.01, beta = 0.0, eta_ratio = 0.1;
+  Real density_diffusion = 0.1;  ///< delta of Molteni & Colagrossi (2009); 0 = the paper's scheme alone
   Real cfl = 0.2;
   int periodic_axis = -1;
   Real periodic_lo = 0.0, periodic_hi = 0.0;  ///< m, along periodic_axis

@@ -339,6 +339,8 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   c.alpha_viscosity = so.number("artificial_viscosity_alpha", 0.01);
   c.beta_viscosity = so.number("artificial_viscosity_beta", 0.0);
   c.eta_ratio = so.number("artificial_viscosity_eta", 0.1);
+  c.density_diffusion = so.number("density_diffusion", 0.1);
+  if (!(c.density_diffusion >= 0 && c.density_diffusion <= 1)) so.fail("density_diffusion", "must lie in [0, 1]");
   if (c.alpha_viscosity < 0 || c.beta_viscosity < 0) so.fail("artificial_viscosity_alpha", "must not be negative");
   if (!(c.eta_ratio > 0)) so.fail("artificial_viscosity_eta", "must be positive");
   c.stop_fill_fraction = so.number("stop_fill_fraction", 1.0);
@@ -346,7 +348,7 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   c.periodic_axis = axis_from_name(so, "periodic", so.string("periodic", "none"), true);
   c.threads = static_cast<int>(so.integer("threads", 0));
   if (c.threads < 0) so.fail("threads", "must not be negative");
-  c.max_density_deviation = so.number("max_density_deviation", 0.1);
+  c.max_density_deviation = so.number("max_density_deviation", 0.3);
   if (!(c.max_density_deviation > 0)) so.fail("max_density_deviation", "must be positive");
   c.min_time_step = so.quantity("min_time_step", Quantity::Time, 1e-9);
   so.finish();
@@ -460,7 +462,7 @@ std::string resolved_case_toml(const CaseConfig& c) {
     << "\noutput_interval = " << fmt(c.output_interval) << "\ncfl = " << fmt(c.cfl)
     << "\nartificial_viscosity_alpha = " << fmt(c.alpha_viscosity) << "\nartificial_viscosity_beta = "
     << fmt(c.beta_viscosity) << "\nartificial_viscosity_eta = " << fmt(c.eta_ratio)
-    << "\nstop_fill_fraction = " << fmt(c.stop_fill_fraction) << "\nperiodic = \""
+    << "\ndensity_diffusion = " << fmt(c.density_diffusion) << "\nstop_fill_fraction = " << fmt(c.stop_fill_fraction) << "\nperiodic = \""
     << (c.periodic_axis < 0 ? "none" : axes[c.periodic_axis]) << "\"\nthreads = " << c.threads
     << "\nmax_density_deviation = " << fmt(c.max_density_deviation) << "\nmin_time_step = " << fmt(c.min_time_step)
     << "\n\n[post]\ncritical_gate_velocity = " << fmt(c.critical_gate_velocity) << "\n";

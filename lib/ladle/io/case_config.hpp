@@ -135,10 +135,11 @@ struct CaseConfig {
   Real alpha_viscosity = 0.01;       ///< Monaghan alpha_Pi, Eq. (9)
   Real beta_viscosity = 0.0;         ///< Monaghan beta_Pi, Eq. (9)
   Real eta_ratio = 0.1;              ///< eta = eta_ratio * h, Eq. (10)
+  Real density_diffusion = 0.1;      ///< delta of Molteni & Colagrossi (2009), 0 disables
   Real stop_fill_fraction = 1.0;     ///< stop when the fluid volume reaches this share of the cavity
   int periodic_axis = -1;            ///< -1 none, else 0/1/2 in run coordinates
   int threads = 0;                   ///< 0 = OpenMP default
-  Real max_density_deviation = 0.1;  ///< instability guard, fraction of rho0
+  Real max_density_deviation = 0.3;  ///< instability guard, fraction of rho0 (impacts spike locally)
   Real min_time_step = 1e-9;         ///< s, instability guard
 
   // [post]

@@ -27,7 +27,7 @@
 namespace ladle {
 namespace {
 
-PointField& add_to(std::vector<PointField>& fields, const std::string& name, int components, bool integer) {
+PointField& add_to(std::deque<PointField>& fields, const std::string& name, int components, bool integer) {
   for (auto& f : fields)
     if (f.name == name) {
       f.components = components;
@@ -38,7 +38,7 @@ PointField& add_to(std::vector<PointField>& fields, const std::string& name, int
   return fields.back();
 }
 
-const PointField* find_in(const std::vector<PointField>& fields, const std::string& name) {
+const PointField* find_in(const std::deque<PointField>& fields, const std::string& name) {
   for (const auto& f : fields)
     if (f.name == name) return &f;
   return nullptr;
@@ -66,7 +66,7 @@ vtkSmartPointer<vtkDataArray> to_vtk(const PointField& f, Index n) {
   return a;
 }
 
-void from_vtk(vtkDataArray* a, std::vector<PointField>& fields) {
+void from_vtk(vtkDataArray* a, std::deque<PointField>& fields) {
   if (!a || !a->GetName()) return;
   PointField f;
   f.name = a->GetName();

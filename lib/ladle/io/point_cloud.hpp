@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Plain containers for what goes in and out of VTK files, so no VTK type reaches a header.
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -21,7 +22,7 @@ struct PointField {
 /// Points with named fields and string metadata (written as VTK FieldData).
 struct PointCloud {
   std::vector<Vec3> points;
-  std::vector<PointField> fields;
+  std::deque<PointField> fields;  ///< a deque: references from add_field stay valid
   std::map<std::string, std::string> metadata;
 
   PointField& add_field(const std::string& name, int components, bool integer = false);
@@ -35,7 +36,7 @@ struct ImageGrid {
   Vec3 origin = Vec3::Zero();           ///< m, corner of cell (0,0,0)
   Real spacing = 1.0;                   ///< m, cubic cells
   std::array<int, 3> cells = {1, 1, 1}; ///< cell counts (1 along z in 2D)
-  std::vector<PointField> fields;       ///< cell fields, size = n_cells * components
+  std::deque<PointField> fields;        ///< cell fields, size = n_cells * components
   std::map<std::string, std::string> metadata;
 
   Index n_cells() const { return Index(cells[0]) * cells[1] * cells[2]; }

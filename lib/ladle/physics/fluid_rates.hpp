@@ -7,6 +7,9 @@
 ///     d rho_i / dt = sum_j m_j v_ij . grad_i W_ij
 ///   and the shear strain rate of Eq. (7) (Liu & Liu 2003, Eq. 4.51):
 ///     eps_i^{ab} = sum_j V_j v_ji^b dW/dx^a + sum_j V_j v_ji^a dW/dx^b - 2/3 delta^{ab} sum_j V_j v_ji . grad W
+///   plus, when `delta` > 0, the density diffusion of Molteni & Colagrossi (2009), the paper's
+///   Ref. [11], which removes the high-frequency pressure noise of weakly compressible SPH:
+///     D_i = 2 delta h c0 sum_j (rho_j - rho_i) (x_ji . grad_i W_ij) / (r_ij^2 + eta^2) V_j
 /// acceleration  Eq. (7): pressure, Monaghan artificial viscosity (Eqs. (9)-(10)), laminar
 ///   viscosity (strain-rate form, or Morris et al. 1997 as an option), gravity, and the Type I
 ///   Lennard-Jones repulsion, Eq. (16).
@@ -33,17 +36,24 @@ struct SphTargets {
   const std::uint8_t* active = nullptr;  ///< skip targets with 0 (inactive ghosts)
 };
 
+/// Density diffusion coefficient 2 delta h c0 and eta^2 of the term above (0 disables it).
+struct DensityDiffusion {
+  double coefficient = 0.0;
+  double eta2 = 0.0;
+};
+
 template <class Kernel, size_t NS>
 void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
                              const std::array<SphSource, NS>& sources, Real* drho_out,
-                             std::array<Real, 6>* strain_out) {
+                             std::array<Real, 6>* strain_out, DensityDiffusion diffusion = {}) {
   const double support2 = kernel.support() * kernel.support();
 #pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t i = begin; i < end; ++i) {
     if (t.active && !t.active[i]) continue;
     const Vec3 xi = t.x[i];
     const Vec3 vi = t.v[i];
-    double drho = 0.0;
+    const double rhoi = t.rho[i];
+    double drho = 0.0, diffuse = 0.0;
     double e[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     double div = 0.0;
     for (const SphSource& s : sources) {
@@ -59,12 +69,13 @@ void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t b
         const Vec3 vji = s.v[j] - vi;
         drho -= s.m[j] * vji.dot(g);
         const double vol = s.m[j] / s.rho[j];
+        diffuse += (s.rho[j] - rhoi) * (-d.dot(g)) / (r2 + diffusion.eta2) * vol;
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) e[a][b] += vol * vji[b] * g[a];
         div += vol * vji.dot(g);
       });
     }
-    if (drho_out) drho_out[i] = drho;
+    if (drho_out) drho_out[i] = drho + diffusion.coefficient * diffuse;
     if (strain_out) {
       auto& out = strain_out[i];
       for (int a = 0; a < 3; ++a) out[static_cast<size_t>(a)] = 2.0 * e[a][a] - 2.0 / 3.0 * div;

@@ -1,0 +1,1 @@
+ladle_test(inlet SOURCES test_gate_inlet.cpp)
