@@ -28,7 +28,9 @@ double read_cavity_volume(const std::filesystem::path& report_path) {
   if (!in) return 0.0;
   try {
     nlohmann::json j = nlohmann::json::parse(in);
-    if (j.contains("cavity_volume")) return j["cavity_volume"].get<double>();
+    // 3D reports carry the volume, 2D ones the area of the slice (volume per unit depth).
+    for (const char* key : {"cavity_volume_m3", "cavity_area_m2"})
+      if (j.contains(key)) return j[key].get<double>();
   } catch (const std::exception&) {
   }
   return 0.0;
