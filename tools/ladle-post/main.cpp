@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   app.add_option("--late-fraction", opt.late_fraction, "share of the cavity volume reported as last to fill (0.05)");
   app.add_flag("--no-snapshots", no_snapshots, "do not write occupancy_NNNNNN.vti and occupancy.pvd");
   app.add_flag("--quiet,-q", opt.quiet, "print nothing but errors");
+  app.add_option("--pictures", opt.picture_times,
+                 "times (s) of particle pictures coloured by speed and pressure, written to post/pictures")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

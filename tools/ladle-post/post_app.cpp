@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "post_app.hpp"
 
+#include <cmath>
+
+#include "ladle/analysis/particle_picture.hpp"
+#include "ladle/analysis/raster.hpp"
+#include "ladle/core/atomic_file.hpp"
+#include "ladle/io/point_cloud.hpp"
+
 #include "ladle/analysis/report.hpp"
 #include "ladle/analysis/run_analysis.hpp"
 #include "ladle/core/atomic_file.hpp"
@@ -25,6 +32,40 @@ void check_options(const PostAppOptions& o) {
 
 }  // namespace
 
+namespace {
+/// post/pictures/particles_{speed,pressure}_t<time>.png of the snapshots nearest the asked times.
+void write_particle_pictures(const CaseConfig& config, const PostAppOptions& options, std::FILE* out) {
+  const auto series = read_pvd(config.run_dir() / "particles.pvd");
+  const analysis::CavityMask mask = analysis::cavity_mask_from_grid(
+      read_vti(config.mesh_dir() / "cavity.vti"), config.dimension, (config.mesh_dir() / "cavity.vti").string());
+  const auto dir = config.post_dir() / "pictures";
+  ensure_writable_directory(dir, "pictures");
+  for (double t : options.picture_times) {
+    size_t best = 0;
+    for (size_t k = 0; k < series.size(); ++k)
+      if (std::abs(series[k].first - t) < std::abs(series[best].first - t)) best = k;
+    if (series.empty()) break;
+    const PointCloud snap = read_vtp(series[best].second);
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "t%.3f", series[best].first);
+    for (auto field : {analysis::ParticleField::Speed, analysis::ParticleField::Pressure}) {
+      analysis::ParticlePictureOptions po;
+      po.field = field;
+      po.title = std::string("T ") + (stamp + 1) + " S";
+      const std::string name = std::string("particles_") +
+                               (field == analysis::ParticleField::Speed ? "speed_" : "pressure_") + stamp + ".png";
+      const auto png = analysis::encode_png(analysis::render_particles(mask, snap, po));
+      write_atomically(dir / name, [&](const std::filesystem::path& tmp) {
+        std::FILE* f = std::fopen(tmp.c_str(), "wb");
+        if (!f || std::fwrite(png.data(), 1, png.size(), f) != png.size()) throw std::runtime_error("cannot write " + name);
+        std::fclose(f);
+      });
+    }
+    if (!options.quiet) std::fprintf(out, "  pictures at t = %.3f s  %s\n", series[best].first, dir.c_str());
+  }
+}
+}  // namespace
+
 int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& options, std::FILE* out) {
   check_options(options);
   const CaseConfig config = read_case(case_file);
@@ -33,6 +74,7 @@ int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& o
   if (options.write_snapshots) p.snapshot_dir = dir;
   const analysis::RunAnalysis run = analysis::analyze_case(config, p);
   analysis::write_run_outputs(run, dir);
+  if (!options.picture_times.empty()) write_particle_pictures(config, options, out);
   if (!options.quiet) {
     std::fputs(analysis::summary_table(run).c_str(), out);
     std::fprintf(out, "  outputs               %s (report.html, pores.json, pores.csv, fill.csv, gates.csv, fill_time.vti%s)\n",

@@ -13,6 +13,8 @@ struct PostAppOptions {
   double late_fraction = 0.05;
   bool write_snapshots = true;     ///< occupancy_NNNNNN.vti + occupancy.pvd
   bool quiet = false;
+  /// Particle pictures (speed and pressure) of the snapshots nearest these times, s.
+  std::vector<double> picture_times;
 };
 
 /// Analyses one case's run; writes everything into its post directory. Returns the exit code.

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Pictures of a solver snapshot: fluid particles coloured by speed or pressure over the mold
+/// (grey) and the cavity (white), as in the seed paper's Figs. 6, 7, 9 and 10. 2D runs draw the
+/// plane; 3D runs draw the particles within one spacing of the mid-plane z = const.
+#include <string>
+
+#include "ladle/analysis/occupancy.hpp"
+#include "ladle/analysis/raster.hpp"
+#include "ladle/io/point_cloud.hpp"
+
+namespace ladle::analysis {
+
+enum class ParticleField { Speed, Pressure };
+
+struct ParticlePictureOptions {
+  ParticleField field = ParticleField::Speed;
+  double low = 0.0, high = 0.0;  ///< colour range; high <= low picks the snapshot's range
+  int max_side = 640;            ///< longest side of the picture, pixels
+  std::string title;
+};
+
+/// Renders fluid (kind 0) particles of `snapshot` over `mask`; a colour bar and the title
+/// are drawn below. Throws InputError when the snapshot lacks the field.
+Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, const ParticlePictureOptions& options);
+
+}  // namespace ladle::analysis

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Writes docs/validation.md and docs/validation/*.png from ladle-validate's output folder.
+
+usage: validation_report.py OUT_DIR REFDATA_DIR DOCS_DIR
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_csv(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                continue
+            rows.append(line.strip().split(","))
+    return rows[0], rows[1:]
+
+
+def columns(path, pairs):
+    _, rows = read_csv(path)
+    out = []
+    for cx, cy in pairs:
+        xs, ys = [], []
+        for r in rows:
+            if len(r) > cy and r[cx] != "" and r[cy] != "":
+                xs.append(float(r[cx]))
+                ys.append(float(r[cy]))
+        out.append((xs, ys))
+    return out
+
+
+def verdict(ok):
+    return "pass" if ok else "**FAIL**"
+
+
+def main():
+    out, refdata, docs = sys.argv[1:4]
+    figs = os.path.join(docs, "validation")
+    os.makedirs(figs, exist_ok=True)
+    v = json.load(open(os.path.join(out, "validation.json")))
+    md = ["# Validation", "",
+          "Written by `scripts/validate` from `ladle-validate` (tests/validation/scenarios.cpp); the same",
+          "scenarios run at coarser resolution as GoogleTests in `scripts/test`. Reference data are the",
+          "experiments in `../shared/refdata/` (see its README for provenance) and analytic solutions.",
+          "Cubic spline kernel, h = 1.3 dx, Morris laminar viscosity, density diffusion delta = 0.1,",
+          "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.", ""]
+
+    md += ["## 1. Still water in a tank", "",
+           "Target: time-averaged pressure within 2 % of rho g (H - z) in every depth bin below the top 3 dx;",
+           "speeds below 1 % of sqrt(g H); no particle through a wall.", "",
+           "| case | dx | worst pressure error | max speed / sqrt(gH) | leaks | verdict |", "|---|---|---|---|---|---|"]
+    for dim in (2, 3):
+        for wall in ("free_slip", "no_slip"):
+            k = f"still_water_{dim}d_{wall}"
+            r = v[k]
+            ok = r["worst_pressure_error"] < 0.02 and r["max_speed_ratio"] < 0.01 and r["leaks"] == 0
+            md.append(f"| {dim}D {wall} | {r['dx']*1e3:g} mm | {100*r['worst_pressure_error']:.2f} % | "
+                      f"{100*r['max_speed_ratio']:.3f} % | {r['leaks']} | {verdict(ok)} |")
+    plt.figure(figsize=(5, 4))
+    for dim, style in ((2, "o"), (3, "s")):
+        (zs, ps), (ze, pe) = columns(os.path.join(out, f"still_water_{dim}d_free_slip.csv"), [(0, 1), (2, 3)])
+        plt.plot(ps, zs, style, ms=3, label=f"SPH {dim}D")
+        plt.plot(pe, ze, "k-", lw=1)
+    plt.xlabel("pressure (Pa)"); plt.ylabel("z (m)"); plt.legend(); plt.title("Still water: p vs rho g (H - z)")
+    plt.tight_layout(); plt.savefig(os.path.join(figs, "still_water.png"), dpi=110); plt.close()
+    md += ["", "![still water](validation/still_water.png)", ""]
+
+    md += ["## 2. Dam break, Martin & Moyce (1952)", "",
+           "Square column a = 57.15 mm, height 2a, in a tank 6a long. Surge front Z/a against",
+           "T = t sqrt(2g/a), up to T = 3, against two digitisations of the experiment (PySPH and Lethe).",
+           "The front is the furthest point at height dx above the floor where the colour function",
+           "reaches 1/2 (ladle-post's wet rule). Target: relative RMS error of Z/a at most 5 %.", "",
+           "| case | dx | RMS vs PySPH | RMS vs Lethe | leaks | verdict |", "|---|---|---|---|---|---|"]
+    for dim in (2, 3):
+        for wall in ("free_slip", "no_slip"):
+            r = v[f"dam_break_{dim}d_{wall}"]
+            ok = r["rms_pysph"] <= 0.05 and r["rms_lethe"] <= 0.05 and r["leaks"] == 0
+            md.append(f"| {dim}D {wall} | a/{round(0.05715/r['dx'])} | {100*r['rms_pysph']:.1f} % | "
+                      f"{100*r['rms_lethe']:.1f} % | {r['leaks']} | {verdict(ok)} |")
+    plt.figure(figsize=(5, 4))
+    for dim in (2, 3):
+        for wall in ("free_slip", "no_slip"):
+            ((T, Z),) = columns(os.path.join(out, f"dam_break_{dim}d_{wall}.csv"), [(0, 1)])
+            plt.plot(T, Z, "-", label=f"SPH {dim}D {wall}")
+    py = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_pysph.csv")) if not l.startswith("#"))][1:]
+    le = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_lethe.csv")) if not l.startswith("#"))][1:]
+    plt.plot([float(r[2]) for r in py if abs(float(r[1]) - 0.05715) < 1e-6],
+             [float(r[3]) for r in py if abs(float(r[1]) - 0.05715) < 1e-6], "ko", label="M&M (PySPH digit.)")
+    plt.plot([float(r[0]) for r in le], [float(r[1]) for r in le], "k^", label="M&M (Lethe digit.)")
+    plt.xlim(0, 3.2); plt.ylim(1, 4.5); plt.xlabel("T = t sqrt(2g/a)"); plt.ylabel("Z / a"); plt.legend(fontsize=7)
+    plt.tight_layout(); plt.savefig(os.path.join(figs, "dam_break.png"), dpi=110); plt.close()
+    md += ["", "![dam break](validation/dam_break.png)", "",
+           "The simulated surge runs ahead of the experiment from T of about 0.6 on; its late slope",
+           "matches the experiment's. Refining dx (a/16 to a/32) and a no-slip floor change the",
+           "error by less than 2 points, so it is not a resolution effect. Experiments of this kind are",
+           "known to lag inviscid models early on (the gate is lifted in a finite time); this is not",
+           "corrected here, and the 5 % target is not met.", ""]
+
+    md += ["## 3. Plane Poiseuille flow (Morris et al. 1997)", "",
+           "Periodic 2D channel L = 1 mm, nu = 1e-6 m2/s, body force F = 1e-4 m/s2, no-slip ghost walls.",
+           "Steady profile u = F y (L - y) / (2 nu) (target: L2 error at most 2 %) and the start-up against",
+           "the series solution of Morris et al. (1997) at t = 0.01, 0.02, 0.05, 0.1 L^2/nu.", "",
+           "| laminar term | dx | steady L2 | worst start-up L2 | verdict |", "|---|---|---|---|---|"]
+    for m in ("morris", "strain_rate"):
+        r = v[f"poiseuille_{m}"]
+        md.append(f"| {m} | L/{round(1e-3/r['dx'])} | {100*r['l2_error']:.2f} % | {100*r['startup_worst_l2']:.2f} % | "
+                  f"{verdict(r['l2_error'] <= 0.02)} |")
+    plt.figure(figsize=(5, 4))
+    for m in ("morris", "strain_rate"):
+        (ys, us), (ye, ue) = columns(os.path.join(out, f"poiseuille_{m}.csv"), [(0, 1), (2, 3)])
+        plt.plot(ys, us, "o-" if m == "morris" else "s--", ms=3, label=f"SPH {m}")
+    plt.plot(ye, ue, "k-", label="exact")
+    plt.xlabel("y (m)"); plt.ylabel("u (m/s)"); plt.legend(); plt.tight_layout()
+    plt.savefig(os.path.join(figs, "poiseuille.png"), dpi=110); plt.close()
+    md += ["", "![Poiseuille](validation/poiseuille.png)", "",
+           "The paper's strain-rate form of the laminar term shows odd-even row decoupling (two nested",
+           "first derivatives); this is why Morris is the default.", ""]
+
+    md += ["## 4. Impact pressure, Lobovsky et al. (2014), H = 300 mm, sensor 2", "",
+           "Tank 1.61 m x 0.6 m, column 0.6 m x 0.3 m; pressure at 15 mm height on the far wall by Shepard",
+           "interpolation of the fluid h inside the wall. First impact peak against the experimental median",
+           "and its 2.5 %-97.5 % band.", "",
+           "| wall | dx | peak p/(rho g H) | at t sqrt(g/H) | median peak | at | band | verdict |",
+           "|---|---|---|---|---|---|---|---|"]
+    for wall in ("free_slip", "no_slip"):
+        r = v[f"lobovsky_{wall}"]
+        ok = r["ref_band_low"] <= r["peak_pressure"] <= r["ref_band_high"]
+        md.append(f"| {wall} | {r['dx']*1e3:g} mm | {r['peak_pressure']:.2f} | {r['peak_time']:.3f} | "
+                  f"{r['ref_peak_median']:.2f} | {r['ref_peak_time']:.3f} | [{r['ref_band_low']:.2f}, {r['ref_band_high']:.2f}] | "
+                  f"{'inside band' if ok else '**outside band**'} |")
+    plt.figure(figsize=(6, 3.5))
+    rows = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/lobovsky_2014_H300_sensor2_pressure_percentiles.csv")) if not l.startswith("#"))][1:]
+    t = [float(r[0]) for r in rows]
+    plt.fill_between(t, [float(r[1]) for r in rows], [float(r[3]) for r in rows], color="0.85", label="exp. 2.5-97.5 %")
+    plt.plot(t, [float(r[2]) for r in rows], "k-", lw=1, label="exp. median")
+    for wall in ("free_slip", "no_slip"):
+        ((ts, ps),) = columns(os.path.join(out, f"lobovsky_{wall}.csv"), [(0, 1)])
+        plt.plot(ts, ps, "-", lw=1, label=f"SPH {wall}")
+    plt.xlim(2.0, 3.0); plt.xlabel("t sqrt(g/H)"); plt.ylabel("p / (rho g H)"); plt.legend(fontsize=7)
+    plt.tight_layout(); plt.savefig(os.path.join(figs, "lobovsky.png"), dpi=110); plt.close()
+    md += ["", "![Lobovsky](validation/lobovsky.png)", ""]
+
+    md += ["## Cost", "", "| run | steps | wall time |", "|---|---|---|"]
+    for k in sorted(v):
+        md.append(f"| {k} | {v[k]['steps']} | {v[k]['wall_seconds']:.0f} s |")
+    md.append("")
+    with open(os.path.join(docs, "validation.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+
+
+if __name__ == "__main__":
+    main()
