@@ -10,7 +10,8 @@ function(ladle_test module)
   target_compile_definitions(test_${module} PRIVATE
     LADLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LADLE_REFDATA="${LADLE_REFDATA}"
     LADLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} DISCOVERY_TIMEOUT 60)
+  # One thread per test: ctest runs two tests at once on the 2-core machines.
+  gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(module core io kernels neighbors physics boundary inlet integrate geometry analysis validation tools)

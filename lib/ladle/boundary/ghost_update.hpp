@@ -6,7 +6,8 @@
 /// then the velocity is mirrored about the wall: v_A = v_t - v_n (free slip) or
 /// v_A = -v_t - v_n (no slip; the paper's text prints the free-slip formula for both).
 /// With GhostPressure::Hydrostatic the ghost adds the hydrostatic head between A' and A,
-/// p_A = p_A' + rho_A' g . (x_A - x_A'), and takes the matching density from Eq. (11).
+/// p_A = max(0, p_A' + rho_A' g . (x_A - x_A')), and takes the matching density from Eq. (11).
+#include <algorithm>
 #include <cmath>
 
 #include "ladle/io/case_config.hpp"
@@ -37,23 +38,31 @@ template <class Kernel>
 void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t end, const SphSource& fluid,
                    const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp) {
   const double support2 = kernel.support() * kernel.support();
+  const bool periodic = wrap_grid.periodic_axis() >= 0;
 #pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t a = begin; a < end; ++a) {
     const Vec3 xa = g.detecting_point[a];
     double wsum = 0.0, psum = 0.0, rsum = 0.0;
     Vec3 vsum = Vec3::Zero();
-    if (!fluid.empty())
-      fluid.grid->for_each_candidate(xa, [&](std::uint32_t j) {
-        Vec3 d = xa - fluid.x[j];
-        wrap_grid.wrap_displacement(d);
-        const double r2 = d.squaredNorm();
-        if (r2 >= support2) return;
-        const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
-        wsum += w;
-        psum += fluid.p[j] * w;
-        rsum += fluid.rho[j] * w;
-        vsum += fluid.v[j] * w;
+    // Row ranges of the fluid grid: a ghost with no fluid in its stencil (most of a mold's
+    // ghosts, most of the time) costs the cell starts only.
+    if (!fluid.empty()) {
+      const std::uint32_t* order = fluid.grid->order().data();
+      fluid.grid->for_each_stencil_range(xa, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t k = b; k < e; ++k) {
+          const std::uint32_t j = order[k];
+          Vec3 d = xa - fluid.x[j];
+          if (periodic) wrap_grid.wrap_displacement(d);
+          const double r2 = d.squaredNorm();
+          if (r2 >= support2) continue;
+          const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
+          wsum += w;
+          psum += fluid.p[j] * w;
+          rsum += fluid.rho[j] * w;
+          vsum += fluid.v[j] * w;
+        }
       });
+    }
     if (wsum < gp.min_weight) {
       g.active[a] = 0;
       g.rho[a] = eos.rho0;
@@ -67,8 +76,10 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
     const double rho_detect = rsum / wsum;
     g.v[a] = mirror_ghost_velocity(vsum / wsum, g.normal[a], gp.wall);
     if (gp.pressure == GhostPressure::Hydrostatic) {
-      g.p[a] = p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa);
-      g.rho[a] = g.p[a] > -eos.p0 ? eos.density(g.p[a]) : eos.rho0;
+      // A wall pushes and never pulls: a negative (tensile) pressure copied into the ghosts
+      // would draw fluid into the mold, so the ghost pressure is clamped at zero.
+      g.p[a] = std::max(0.0, p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa));
+      g.rho[a] = eos.density(g.p[a]);
     } else {
       g.p[a] = p_detect;
       g.rho[a] = rho_detect;
