@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : ladle::kExitInputError;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help and the like
+    std::fprintf(stderr, "ladle-mesh: error: %s (see --help)\n", e.what());
+    return ladle::kExitInputError;
   }
   try {
     return ladle::run_mesh_app(case_file, quiet, stdout);

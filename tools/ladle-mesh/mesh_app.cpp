@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "ladle/core/atomic_file.hpp"
 #include "ladle/geometry/mesher.hpp"
 #include "ladle/io/case_config.hpp"
 
@@ -13,8 +14,12 @@ namespace ladle {
 int run_mesh_app(const std::filesystem::path& case_file, bool quiet, std::FILE* out) {
   auto start = std::chrono::steady_clock::now();
   CaseConfig config = read_case(case_file);
+  check_output_directory(config.mesh_dir(), config.case_file.string(), "case.output");  // before the work
   MeshResult result = build_mesh(config, quiet ? nullptr : out);
   write_mesh(config, result);
+  // Repairs are worth knowing even with --quiet: one line each on stderr, naming the mold.
+  for (const auto& w : result.warnings)
+    std::fprintf(stderr, "ladle-mesh: warning: %s: %s\n", config.mold_file.string().c_str(), w.c_str());
   if (quiet) return 0;
   const auto& r = result.report;
   const auto& n = r["particles"];
@@ -30,7 +35,6 @@ int run_mesh_app(const std::filesystem::path& case_file, bool quiet, std::FILE* 
   const auto& d = r["detecting_points"];
   std::fprintf(out, "  detecting points outside the cavity: %d (%d pulled back, %d ghosts dropped)\n",
                int(d["outside_cavity"]), int(d["pulled_back_to_half_dx"]), int(d["ghosts_dropped"]));
-  for (const auto& w : result.warnings) std::fprintf(out, "  warning: %s\n", w.c_str());
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(out, "  wrote %s (%.2f s)\n", config.mesh_dir().string().c_str(), seconds);
   return 0;

@@ -31,7 +31,13 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress output");
   app.add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
   app.add_option("--end-time", end_time, "override the case's end time, seconds");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help and the like
+    std::fprintf(stderr, "ladle-solve: error: %s (see --help)\n", e.what());
+    return ladle::kExitInputError;
+  }
   std::signal(SIGINT, on_sigint);
   try {
     ladle::CaseConfig config = ladle::read_case(case_file);

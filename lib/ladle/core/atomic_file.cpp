@@ -33,6 +33,18 @@ void write_text_atomically(const std::filesystem::path& path, const std::string&
   });
 }
 
+void check_output_directory(const std::filesystem::path& dir, const std::string& file, const std::string& place) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+  if (p.has_filename() == false && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  while (!std::filesystem::exists(std::filesystem::symlink_status(p, ec)) && p.has_parent_path() && p != p.root_path())
+    p = p.parent_path();
+  if (!std::filesystem::is_directory(p, ec))
+    throw InputError(file, place, "cannot create " + dir.string() + ": " + p.string() + " is a file, not a folder");
+  if (::access(p.c_str(), W_OK | X_OK) != 0)
+    throw InputError(file, place, "cannot create " + dir.string() + ": " + p.string() + " is not writable");
+}
+
 void ensure_writable_directory(const std::filesystem::path& dir, const std::string& what) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

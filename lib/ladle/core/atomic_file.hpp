@@ -16,6 +16,11 @@ void write_atomically(const std::filesystem::path& path,
 /// Writes `text` to `path` atomically.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
+/// Checks, without creating anything, that `dir` could be created and written: its nearest
+/// existing ancestor must be a writable folder. Throws InputError(file, place, ...) otherwise, so
+/// a program can refuse an unwritable output before doing any work.
+void check_output_directory(const std::filesystem::path& dir, const std::string& file, const std::string& place);
+
 /// Creates `dir` (and parents) and checks it can be written; throws InputError naming `what`.
 void ensure_writable_directory(const std::filesystem::path& dir, const std::string& what);
 

@@ -5,6 +5,9 @@
 /// inlet layers behind each gate (section 2.4), and the cavity mask for the post-processor.
 #include "ladle/geometry/mesher.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -112,6 +115,65 @@ GatePatch gate_patch(const CaseConfig& config, const Gate& gate, const std::stri
   return p;
 }
 
+/// Physical memory in bytes (sysconf), 0 when unknown.
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
+/// Refuses, before anything proportional to the particle count is allocated, a dx that does not
+/// fit the mold: no particle across it (often a mold in metres read as millimetres), or more
+/// particles than the machine's memory holds (often the other way round, or dx in the wrong unit).
+/// `run_lo`/`run_hi`: the boundary's bounding box in run coordinates; `mold_lo`/`mold_hi`: the
+/// mold's, in CAD coordinates (what the message shows).
+void check_size_for_dx(const CaseConfig& config, const MoldUnits& units, const Vec3& run_lo, const Vec3& run_hi,
+                       const Vec3& mold_lo, const Vec3& mold_hi) {
+  const int dim = config.dimension;
+  const Real dx = config.dx;
+  const Real support = 2.0 * config.h();
+  auto extents = [&](const Vec3& lo, const Vec3& hi, int n) {
+    std::string out;
+    char buf[48];
+    for (int a = 0; a < n; ++a) {
+      std::snprintf(buf, sizeof buf, "%.3g", (hi[a] - lo[a]) / units.metres_per_unit);
+      out += (a ? " x " : "") + std::string(buf);
+    }
+    return out + " " + units.name;
+  };
+  const Vec3 mold_extent = mold_hi - mold_lo;
+  const Real mold_size = mold_extent.maxCoeff();
+  const std::string hint = (mold_size > 10.0 || mold_size < 1e-3)
+                               ? ": are its coordinates in another unit than [mold] units = \"" + units.name + "\"?"
+                               : "";
+  const std::string place = "particles.dx";
+  const std::string file = config.case_file.string();
+  Real min_run = 1e300, max_run = 0;
+  for (int a = 0; a < dim; ++a) {
+    min_run = std::min(min_run, run_hi[a] - run_lo[a]);
+    max_run = std::max(max_run, run_hi[a] - run_lo[a]);
+  }
+  if (max_run < dx)
+    throw InputError(file, place, "the mold is " + extents(mold_lo, mold_hi, 3) + ", smaller than dx = " +
+                                      format_length(dx, units) + hint);
+  if (min_run < 2 * dx)
+    throw InputError(file, place, "dx = " + format_length(dx, units) + " leaves fewer than two particles across the mold (" +
+                                      (dim == 2 ? extents(run_lo, run_hi, 2) + " in the slice plane" : extents(mold_lo, mold_hi, 3)) + ")");
+  // The lattice spans the bounding box plus the ghost layers; the cavity mask has 2^d cells per
+  // lattice node. Per node: position, kind, normal, detecting point, measure, gate, layer (the
+  // particle arrays) and the mask's two fields.
+  double nodes = 1.0;
+  for (int a = 0; a < dim; ++a) nodes *= std::floor((run_hi[a] - run_lo[a] + 2 * support + 2 * dx) / dx) + 1.0;
+  const double bytes_per_node = 200.0 + std::pow(2.0, dim) * 16.0;
+  const double need = nodes * bytes_per_node, have = physical_memory_bytes();
+  if (have > 0 && need > have) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "about %.2g particles needing about %.2g %s, more than the %.3g GB of memory", nodes,
+                  need >= 1e12 ? need / 1e12 : need / 1e9, need >= 1e12 ? "TB" : "GB", have / 1e9);
+    throw InputError(file, place, "the mold is " + extents(mold_lo, mold_hi, 3) + " and dx = " + format_length(dx, units) +
+                                      ": " + buf + hint);
+  }
+}
+
 }  // namespace
 
 MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
@@ -131,6 +193,11 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
                                   std::to_string(surface.vertices.size()) + " vertices after welding"}});
   if (log) std::fprintf(log, "  %-18s %-8s %zu triangles, %zu vertices\n", "import", "ok", surface.triangles.size(), surface.vertices.size());
   check_and_repair(surface, file, units, steps, warnings, log);
+  Vec3 mold_lo = Vec3::Constant(1e300), mold_hi = Vec3::Constant(-1e300);
+  for (const Vec3& v : surface.vertices) {
+    mold_lo = mold_lo.cwiseMin(v);
+    mold_hi = mold_hi.cwiseMax(v);
+  }
 
   // Run-coordinate boundary: outlines in 2D, the surface itself in 3D.
   std::unique_ptr<SurfaceQuery> query;
@@ -146,6 +213,13 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
       for (const Vec3& p : o) run.push_back(config.slice->project(p));
       outlines.push_back(merge_collinear(run));
     }
+    Vec3 run_lo = Vec3::Constant(1e300), run_hi = Vec3::Constant(-1e300);
+    for (const auto& o : outlines)
+      for (const Vec3& p : o) {
+        run_lo = run_lo.cwiseMin(p);
+        run_hi = run_hi.cwiseMax(p);
+      }
+    check_size_for_dx(config, units, run_lo, run_hi, mold_lo, mold_hi);  // before the bucket grid
     query = make_polyline_query(outlines, dx);
     for (const auto& o : outlines)
       for (size_t k = 0; k < o.size(); ++k) {
@@ -167,6 +241,7 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
                      {"detail", std::to_string(outlines.size()) + " closed outlines, " + std::to_string(segments.size()) + " segments"}});
     if (log) std::fprintf(log, "  %-18s %-8s %zu closed outlines, %zu segments\n", "slice", "ok", outlines.size(), segments.size());
   } else {
+    check_size_for_dx(config, units, mold_lo, mold_hi, mold_lo, mold_hi);  // before any sampling
     query = make_triangle_query(surface);
     cavity_measure = enclosed_volume(surface);
     boundary_measure = surface_area(surface);
@@ -379,10 +454,18 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
 
 void write_mesh(const CaseConfig& config, const MeshResult& result) {
   const auto dir = config.mesh_dir();
-  ensure_writable_directory(dir, "mesh output folder");
-  write_vtp(dir / "particles.vtp", result.particles);
-  write_vti(dir / "cavity.vti", result.cavity);
-  write_text_atomically(dir / "mesh_report.json", result.report.dump(2) + "\n");
+  ensure_writable_directory(dir, config.case_file.string());
+  // Each file is written atomically; should a later one fail, the earlier ones go too, so the
+  // folder never holds a mesh made of two different runs.
+  try {
+    write_vtp(dir / "particles.vtp", result.particles);
+    write_vti(dir / "cavity.vti", result.cavity);
+    write_text_atomically(dir / "mesh_report.json", result.report.dump(2) + "\n");
+  } catch (...) {
+    std::error_code ec;
+    for (const char* name : {"particles.vtp", "cavity.vti", "mesh_report.json"}) std::filesystem::remove(dir / name, ec);
+    throw;
+  }
 }
 
 }  // namespace ladle

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -48,6 +49,45 @@ CornerList read_binary_stl(const std::string& bytes, const std::string& file) {
       corners.push_back(p);
     }
   }
+  return corners;
+}
+
+/// ASCII STL, read here rather than by assimp so that every error names its line and facet
+/// (assimp skips a facet short of a vertex and reads "nan" without a word).
+CornerList read_ascii_stl(const std::string& bytes, const std::string& file) {
+  std::istringstream in(bytes);
+  std::string line;
+  CornerList corners;
+  int line_no = 0, facet_no = 0, in_facet = 0;
+  auto at = [&](int n) { return "line " + std::to_string(n); };
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    std::transform(tag.begin(), tag.end(), tag.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (tag == "facet") {
+      ++facet_no;
+      in_facet = 0;
+    } else if (tag == "vertex") {
+      double xyz[3];
+      for (double& v : xyz) {
+        std::string item;
+        char* end = nullptr;
+        if (!(ls >> item) || (v = std::strtod(item.c_str(), &end), end != item.c_str() + item.size()))
+          throw InputError(file, at(line_no), "vertex needs three numbers");
+        if (!std::isfinite(v)) throw InputError(file, at(line_no), "vertex coordinate is not a finite number");
+      }
+      if (++in_facet > 3)
+        throw InputError(file, at(line_no), "facet " + std::to_string(facet_no) + " has more than 3 vertices");
+      corners.emplace_back(xyz[0], xyz[1], xyz[2]);
+    } else if (tag == "endloop") {
+      if (in_facet != 3)
+        throw InputError(file, at(line_no), "facet " + std::to_string(facet_no) + " has " + std::to_string(in_facet) +
+                                                (in_facet == 1 ? " vertex" : " vertices") + ", a triangle needs 3");
+    }
+  }
+  if (corners.size() % 3 != 0) throw InputError(file, at(line_no), "ends inside a facet (truncated?)");
   return corners;
 }
 
@@ -184,7 +224,7 @@ TriangleSurface import_mold(const std::filesystem::path& path, Real metres_per_u
     if (binary) {
       corners = read_binary_stl(bytes, file);
     } else if (says_solid && bytes.find("facet") != std::string::npos) {
-      corners = read_with_assimp(bytes, file, ext);
+      corners = read_ascii_stl(bytes, file);
     } else if (bytes.size() < 84) {
       throw InputError(file, "", "too short for a binary STL (" + std::to_string(bytes.size()) +
                                      " bytes, the header alone is 84) and not ASCII STL");

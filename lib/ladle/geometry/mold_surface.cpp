@@ -142,13 +142,19 @@ void check_and_repair(TriangleSurface& s, const std::string& file, const MoldUni
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
 
   // Degenerate faces break the self-intersection predicates' preconditions: remove them first.
+  // CGAL repairs a cap (three collinear corners) by flipping an edge, which keeps the face
+  // count: count the degenerate faces before the repair rather than the faces it removes.
   size_t faces_before = mesh.number_of_faces();
-  PMP::remove_degenerate_faces(mesh);
+  size_t degenerate = 0;
+  for (auto f : mesh.faces())
+    if (PMP::is_degenerate_triangle_face(f, mesh)) ++degenerate;
+  if (degenerate > 0) PMP::remove_degenerate_faces(mesh);
   mesh.collect_garbage();
-  size_t removed = collapsed + (faces_before - mesh.number_of_faces());
+  size_t removed = collapsed + std::max(degenerate, faces_before - mesh.number_of_faces());
   if (removed > 0) {
-    record("degenerate", "repaired", std::to_string(removed) + " zero-area faces removed");
-    warn(std::to_string(removed) + " degenerate (zero-area) faces removed");
+    const std::string what = std::to_string(removed) + (removed == 1 ? " degenerate (zero-area) face" : " degenerate (zero-area) faces");
+    record("degenerate", "repaired", what + " removed or flipped away");
+    warn(what + " repaired");
   } else {
     record("degenerate", "ok", "no zero-area faces");
   }

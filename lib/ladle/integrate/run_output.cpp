@@ -41,6 +41,10 @@ double read_cavity_volume(const std::filesystem::path& report_path) {
 RunResult run_case(const CaseConfig& config, const RunOptions& options) {
   const auto mesh_dir = config.mesh_dir();
   const auto run_dir = config.run_dir();
+  // Input checks first, before any work or output: the mesh must exist, the run folder be creatable.
+  if (!std::filesystem::exists(mesh_dir / "particles.vtp"))
+    throw InputError((mesh_dir / "particles.vtp").string(), "", "missing (run ladle-mesh on the case first)");
+  check_output_directory(run_dir, config.case_file.string(), "case.output");
   PointCloud mesh = read_vtp(mesh_dir / "particles.vtp");
   std::optional<ImageGrid> cavity;
   if (std::filesystem::exists(mesh_dir / "cavity.vti")) cavity = read_vti(mesh_dir / "cavity.vti");

@@ -242,7 +242,14 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw InputError(name, "line " + std::to_string(e.source().begin.line), std::string(e.description()));
+    // toml++ says "Error while parsing key-value pair: ...": the program's own prefix already
+    // says error, so keep what follows the first ": ".
+    std::string what(e.description());
+    if (what.rfind("Error while parsing ", 0) == 0 && what.find(": ") != std::string::npos)
+      what = what.substr(what.find(": ") + 2);
+    throw InputError(name,
+                     "line " + std::to_string(e.source().begin.line) + ", column " + std::to_string(e.source().begin.column),
+                     what);
   }
   CaseConfig c;
   c.case_file = name;
@@ -282,6 +289,7 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   if (c.dimension == 2) {
     SlicePlane sp;
     sp.normal_axis = axis_from_name(mold, "slice_normal", mold.string("slice_normal", "z"), false);
+    if (!mold.has("slice_offset")) mold.fail("slice_offset", "is required when dimension = 2");
     sp.offset = mold.quantity("slice_offset", Quantity::Length);
     c.slice = sp;
   } else if (mold.has("slice_normal") || mold.has("slice_offset")) {

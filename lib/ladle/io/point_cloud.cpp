@@ -6,7 +6,10 @@
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -107,6 +110,41 @@ std::map<std::string, std::string> get_metadata(vtkFieldData* fd, const std::fil
   return meta;
 }
 
+/// While a reader runs, VTK's own messages (several lines each, on stderr) are swallowed and
+/// counted: a file VTK cannot parse becomes one InputError instead.
+class QuietOutputWindow : public vtkOutputWindow {
+ public:
+  static QuietOutputWindow* New();
+  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow)
+
+ public:
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char*) override { ++errors; }
+  int errors = 0;
+};
+vtkStandardNewMacro(QuietOutputWindow)
+
+/// Installs the quiet window for one read (the readers run on the main thread only).
+class QuietVtk {
+ public:
+  QuietVtk() : previous_(vtkOutputWindow::GetInstance()), verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkOutputWindow::SetInstance(quiet_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);  // VTK 9 also logs errors on its own
+  }
+  ~QuietVtk() {
+    vtkLogger::SetStderrVerbosity(verbosity_);
+    vtkOutputWindow::SetInstance(previous_);
+  }
+  QuietVtk(const QuietVtk&) = delete;
+  QuietVtk& operator=(const QuietVtk&) = delete;
+  bool failed() const { return quiet_->errors > 0; }
+
+ private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  vtkLogger::Verbosity verbosity_;
+  vtkNew<QuietOutputWindow> quiet_;
+};
+
 void require_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -166,10 +204,12 @@ void write_vtp(const std::filesystem::path& path, const PointCloud& cloud) {
 PointCloud read_vtp(const std::filesystem::path& path) {
   require_file(path);
   vtkNew<vtkXMLPolyDataReader> r;
+  QuietVtk quiet;
+  if (!r->CanReadFile(path.c_str())) throw InputError(path.string(), "", "not a VTK PolyData file (.vtp)");
   r->SetFileName(path.c_str());
   r->Update();
   vtkPolyData* poly = r->GetOutput();
-  if (!poly || r->GetErrorCode() != 0) throw InputError(path.string(), "", "not a readable VTK PolyData file");
+  if (!poly || r->GetErrorCode() != 0 || quiet.failed()) throw InputError(path.string(), "", "not a readable VTK PolyData file");
   PointCloud cloud;
   cloud.metadata = get_metadata(poly->GetFieldData(), path);
   const Index n = poly->GetNumberOfPoints();
@@ -205,10 +245,12 @@ void write_vti(const std::filesystem::path& path, const ImageGrid& grid) {
 ImageGrid read_vti(const std::filesystem::path& path) {
   require_file(path);
   vtkNew<vtkXMLImageDataReader> r;
+  QuietVtk quiet;
+  if (!r->CanReadFile(path.c_str())) throw InputError(path.string(), "", "not a VTK ImageData file (.vti)");
   r->SetFileName(path.c_str());
   r->Update();
   vtkImageData* img = r->GetOutput();
-  if (!img || r->GetErrorCode() != 0) throw InputError(path.string(), "", "not a readable VTK ImageData file");
+  if (!img || r->GetErrorCode() != 0 || quiet.failed()) throw InputError(path.string(), "", "not a readable VTK ImageData file");
   ImageGrid g;
   g.metadata = get_metadata(img->GetFieldData(), path);
   int dims[3];
