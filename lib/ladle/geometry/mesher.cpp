@@ -155,9 +155,10 @@ void check_size_for_dx(const CaseConfig& config, const MoldUnits& units, const V
   if (max_run < dx)
     throw InputError(file, place, "the mold is " + extents(mold_lo, mold_hi, 3) + ", smaller than dx = " +
                                       format_length(dx, units) + hint);
-  if (min_run < 2 * dx)
-    throw InputError(file, place, "dx = " + format_length(dx, units) + " leaves fewer than two particles across the mold (" +
-                                      (dim == 2 ? extents(run_lo, run_hi, 2) + " in the slice plane" : extents(mold_lo, mold_hi, 3)) + ")");
+  if (min_run < dx)
+    throw InputError(file, place, "dx = " + format_length(dx, units) + " is larger than the mold across (" +
+                                      (dim == 2 ? extents(run_lo, run_hi, 2) + " in the slice plane" : extents(mold_lo, mold_hi, 3)) +
+                                      "): not one particle fits");
   // The lattice spans the bounding box plus the ghost layers; the cavity mask has 2^d cells per
   // lattice node. Per node: position, kind, normal, detecting point, measure, gate, layer (the
   // particle arrays) and the mask's two fields.

@@ -76,6 +76,7 @@ CornerList read_ascii_stl(const std::string& bytes, const std::string& file) {
         char* end = nullptr;
         if (!(ls >> item) || (v = std::strtod(item.c_str(), &end), end != item.c_str() + item.size()))
           throw InputError(file, at(line_no), "vertex needs three numbers");
+        v = double(static_cast<float>(v));  // STL coordinates are 32-bit floats, as in the binary format
         if (!std::isfinite(v)) throw InputError(file, at(line_no), "vertex coordinate is not a finite number");
       }
       if (++in_facet > 3)
