@@ -5,12 +5,22 @@
 /// the front layer has moved dx past its place it becomes fluid and a new layer appears at the
 /// back. Positions follow from one number per gate, the distance travelled since the front
 /// layer was placed, so no particle bookkeeping can drift.
+///
+/// The paper keeps the inlet's properties fixed. A pump at a fixed flow rate delivers whatever
+/// pressure the fill needs, though: with p = 0 in the inlet, the hydrostatic head of a rising
+/// fill pushed fluid back through the gate. So each inlet particle takes, like a ghost, the
+/// Shepard pressure of the fluid at its mirror image across the gate plane plus the hydrostatic
+/// head between the two (never below zero), and the matching density; its velocity stays the gate's.
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "ladle/io/case_config.hpp"
+#include "ladle/neighbors/sph_source.hpp"
 #include "ladle/particles/particle_store.hpp"
+#include "ladle/physics/eos_tait.hpp"
 
 namespace ladle {
 
@@ -41,5 +51,33 @@ void place_inlet_particles(const std::vector<GateInlet>& gates, Real t, InletPar
 /// Advances a gate from t to t + dt (trapezoidal in the schedule); calls emit(position,
 /// velocity) for each particle of every layer that becomes fluid.
 void advance_gate(GateInlet& gate, Real t, Real dt, const std::function<void(const Vec3&, const Vec3&)>& emit);
+
+/// Pressure, density and mass of n inlet particles at x (gate index gate_of[k]), from the fluid.
+template <class Kernel>
+void update_inlet_pressure(const Kernel& kernel, const std::vector<GateInlet>& gates, const int* gate_of,
+                           const Vec3* x, size_t n, const SphSource& fluid, const CellGrid& wrap_grid,
+                           const TaitEos& eos, const Vec3& gravity, Real volume, Real* rho, Real* p, Real* m) {
+  const double support2 = kernel.support() * kernel.support();
+  for (size_t k = 0; k < n; ++k) {
+    const GateInlet& gate = gates[size_t(gate_of[k])];
+    const Vec3 plane = gate.front_layer.front() + 0.5 * gate.dx * gate.normal;
+    const Vec3 image = x[k] + 2.0 * (plane - x[k]).dot(gate.normal) * gate.normal;
+    double wsum = 0.0, psum = 0.0, rsum = 0.0;
+    if (!fluid.empty())
+      fluid.grid->for_each_candidate(image, [&](std::uint32_t j) {
+        Vec3 d = image - fluid.x[j];
+        wrap_grid.wrap_displacement(d);
+        const double r2 = d.squaredNorm();
+        if (r2 >= support2) return;
+        const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
+        wsum += w;
+        psum += w * fluid.p[j];
+        rsum += w * fluid.rho[j];
+      });
+    p[k] = wsum > 0.05 ? std::max(0.0, psum / wsum + rsum / wsum * gravity.dot(x[k] - image)) : 0.0;
+    rho[k] = eos.density(p[k]);
+    m[k] = rho[k] * volume;
+  }
+}
 
 }  // namespace ladle
