@@ -258,6 +258,13 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
   for (size_t g = 0; g < config.gates.size(); ++g) {
     const Gate& gate = config.gates[g];
     std::string place = "gate '" + gate.name + "'";
+    // A gate wider than the whole mold is a unit slip, and its inlet layers would be (width/dx)^2.
+    const Real mold_diagonal = (mold_hi - mold_lo).norm();
+    if (std::max(gate.width, gate.length) > mold_diagonal)
+      throw InputError(config.case_file.string(), place,
+                       (gate.shape == GateShape::Circle ? "diameter " + format_length(gate.width, units)
+                                                        : format_length(gate.width, units) + " x " + format_length(gate.length, units)) +
+                           " is larger than the mold (its bounding box's diagonal is " + format_length(mold_diagonal, units) + ")");
     GatePatch p = gate_patch(config, gate, place);
     Real off = (query->closest_point(p.centre) - p.centre).norm();
     if (off > 0.5 * dx)

@@ -59,6 +59,7 @@ CornerList read_ascii_stl(const std::string& bytes, const std::string& file) {
   std::string line;
   CornerList corners;
   int line_no = 0, facet_no = 0, in_facet = 0;
+  bool ended = false;  // "endsolid" seen after the last facet
   auto at = [&](int n) { return "line " + std::to_string(n); };
   while (std::getline(in, line)) {
     ++line_no;
@@ -69,6 +70,9 @@ CornerList read_ascii_stl(const std::string& bytes, const std::string& file) {
     if (tag == "facet") {
       ++facet_no;
       in_facet = 0;
+      ended = false;
+    } else if (tag == "endsolid") {
+      ended = true;
     } else if (tag == "vertex") {
       double xyz[3];
       for (double& v : xyz) {
@@ -89,6 +93,8 @@ CornerList read_ascii_stl(const std::string& bytes, const std::string& file) {
     }
   }
   if (corners.size() % 3 != 0) throw InputError(file, at(line_no), "ends inside a facet (truncated?)");
+  if (facet_no == 0) throw InputError(file, "", "ASCII STL holds no facets");
+  if (!ended) throw InputError(file, at(line_no), "ends without 'endsolid' (truncated?)");
   return corners;
 }
 
@@ -136,7 +142,16 @@ CornerList read_with_assimp(const std::string& bytes, const std::string& file, c
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
                                                      aiProcess_JoinIdenticalVertices | aiProcess_Triangulate,
                                                      ext.empty() ? "" : ext.c_str() + 1);
-  if (!scene) throw InputError(file, "", std::string("cannot read the mold: ") + importer.GetErrorString());
+  if (!scene) {
+    // assimp names the in-memory buffer "$$$___magic___$$$.<ext>": say "the file" instead.
+    std::string why = importer.GetErrorString();
+    for (size_t at = why.find("\"$$$___magic___$$$"); at != std::string::npos; at = why.find("\"$$$___magic___$$$")) {
+      size_t end = why.find('"', at + 1);
+      why.replace(at, end == std::string::npos ? std::string::npos : end + 1 - at, "the file");
+    }
+    while (!why.empty() && (why.back() == '.' || why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    throw InputError(file, "", "cannot read the mold: " + why);
+  }
   CornerList corners;
   size_t face_no = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -224,7 +239,7 @@ TriangleSurface import_mold(const std::filesystem::path& path, Real metres_per_u
     bool says_solid = first != std::string::npos && bytes.compare(first, 5, "solid") == 0;
     if (binary) {
       corners = read_binary_stl(bytes, file);
-    } else if (says_solid && bytes.find("facet") != std::string::npos) {
+    } else if (says_solid && (bytes.find("facet") != std::string::npos || bytes.size() < 84)) {
       corners = read_ascii_stl(bytes, file);
     } else if (bytes.size() < 84) {
       throw InputError(file, "", "too short for a binary STL (" + std::to_string(bytes.size()) +
@@ -235,6 +250,8 @@ TriangleSurface import_mold(const std::filesystem::path& path, Real metres_per_u
                                      " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
     }
   } else {
+    if (ext != ".obj" && !Assimp::Importer().IsExtensionSupported(ext))
+      throw InputError(file, "", "unknown mold format '" + ext + "' (use .stl or .obj)");
     if (ext == ".obj") validate_obj(bytes, file);
     corners = read_with_assimp(bytes, file, ext);
   }

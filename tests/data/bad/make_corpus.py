@@ -235,6 +235,13 @@ add("mold_degenerate_face", "ladle-mesh", 0,
     f"ladle-mesh: warning: {M}: 1 degenerate (zero-area) face repaired",
     "a zero-area face (three collinear corners) in a closed box: removed with a warning",
     files={"mold.stl": binary_stl(sliver)})
+add("stl_ascii_no_facets", "ladle-mesh", 2, f"ladle-mesh: error: {M}: ASCII STL holds no facets",
+    "an ASCII STL with a solid and nothing in it", files={"mold.stl": b"solid empty\nendsolid empty\n"})
+add("stl_ascii_truncated", "ladle-mesh", 2, f"ladle-mesh: error: {M}: line 18: ends without 'endsolid' (truncated?)",
+    "an ASCII STL cut after its second facet", files={"mold.stl": ascii_stl(box())[:300]})
+add("mold_unknown_format", "ladle-mesh", 2,
+    "ladle-mesh: error: @DIR@/mold.xyz: unknown mold format '.xyz' (use .stl or .obj)",
+    "a mold file of no known format", mold="mold.xyz", files={"mold.xyz": b"0 0 0\n1 0 0\n0 1 0\n"})
 O = "@DIR@/mold.obj"
 verts, faces = box_obj()
 add("obj_bad_index", "ladle-mesh", 2,
@@ -278,6 +285,10 @@ add("gate_off_surface", "ladle-mesh", 2,
     f"ladle-mesh: error: {P}: gate 'bottom': centre is 5 mm off the mold surface (allowed: dx/2 = 0.5 mm)",
     "a gate 5 mm below the mold", files={"mold.stl": GOOD_STL},
     replace=[("centre = [0, -10, 5]", "centre = [0, -15, 5]")])
+add("gate_larger_than_mold", "ladle-mesh", 2,
+    f"ladle-mesh: error: {P}: gate 'bottom': 4e+03 mm x 4 mm is larger than the mold (its bounding box's diagonal is 30 mm)",
+    "a gate 4 m wide on a 20 mm mold (width in mm, meant in um?)", files={"mold.stl": GOOD_STL},
+    replace=[("width = 4\n", "width = 4000\n")])
 add("gate_normal_outward", "ladle-mesh", 2,
     f"ladle-mesh: error: {P}: gate 'bottom': normal points out of the cavity (it must point into it)",
     "a gate pouring out of the cavity", files={"mold.stl": GOOD_STL},
@@ -364,6 +375,10 @@ add("solve_truncated_mesh", "ladle-solve", 2,
     "a mesh file cut short (VTK's own messages must not reach the user)",
     files={"mold.stl": GOOD_STL, "out/mesh/particles.vtp":
            b'<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian">\n<PolyData>\n<Piece NumberOfPoints="3"'})
+add("solve_run_folder_is_file", "ladle-solve", 2,
+    "ladle-solve: error: @DIR@/case.toml: case.output: cannot create @DIR@/out/run: @DIR@/out/run is a file, not a folder",
+    "the run folder is a regular file (checked before the mesh is read: the mesh is a placeholder)",
+    files={"mold.stl": GOOD_STL, "out/mesh/particles.vtp": b"placeholder\n", "out/run": b"a file where the run folder goes\n"})
 add("post_without_run", "ladle-post", 2,
     "ladle-post: error: @DIR@/out/run/particles.pvd: missing (run ladle-solve on the case first)",
     "ladle-post after ladle-mesh but before ladle-solve (the mesh is a placeholder: it is not read)",
