@@ -7,7 +7,8 @@
 Each case folder is copied to a temporary folder and its program run on the copy's case.toml
 (absolute path). Checked: the exit code, that stderr is exactly the one expected line (@DIR@ is
 the copy's folder, @MEM@ the physical memory in GB, "%.3g"), and that a refused input (exit
-code != 0) left no new file or folder behind, and no run left a *.tmp.* file.
+code != 0) left no new file or folder behind, that an accepted one (exit code 0: a repair with a
+warning) wrote its output, and that no run left a *.tmp.* file.
 """
 import os
 import shutil
@@ -53,6 +54,8 @@ def run_case(programs, corpus, tmp_root, row):
         problems.append("left temporary files: " + ", ".join(tmp))
     if int(code) != 0 and after - before:
         problems.append("left new output: " + ", ".join(sorted(after - before)))
+    if int(code) == 0 and not after - before:
+        problems.append("exit code 0 (a repair, not a refusal) but wrote no output")
     return [f"{name} ({program}): {q}" for q in problems]
 
 
