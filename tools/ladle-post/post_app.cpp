@@ -70,6 +70,7 @@ int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& o
   check_options(options);
   const CaseConfig config = read_case(case_file);
   const auto dir = config.post_dir();  // created once the inputs are known to exist
+  check_output_directory(dir, config.case_file.string(), "case.output");  // but refused before any work
   analysis::PostOptions p = to_options(options);
   if (options.write_snapshots) p.snapshot_dir = dir;
   const analysis::RunAnalysis run = analysis::analyze_case(config, p);

@@ -484,7 +484,7 @@ std::string summary_table(const RunAnalysis& r) {
 }
 
 void write_run_outputs(const RunAnalysis& r, const std::filesystem::path& dir) {
-  ensure_writable_directory(dir, "post directory");
+  ensure_writable_directory(dir, r.case_file);
   write_text_atomically(dir / "fill.csv", fill_csv(r));
   write_text_atomically(dir / "gates.csv", gates_csv(r));
   write_text_atomically(dir / "pores.csv", pores_csv(r));

@@ -379,6 +379,11 @@ add("solve_run_folder_is_file", "ladle-solve", 2,
     "ladle-solve: error: @DIR@/case.toml: case.output: cannot create @DIR@/out/run: @DIR@/out/run is a file, not a folder",
     "the run folder is a regular file (checked before the mesh is read: the mesh is a placeholder)",
     files={"mold.stl": GOOD_STL, "out/mesh/particles.vtp": b"placeholder\n", "out/run": b"a file where the run folder goes\n"})
+add("post_output_under_regular_file", "ladle-post", 2,
+    f"ladle-post: error: {P}: case.output: cannot create @DIR@/blocker/out/post: @DIR@/blocker is a file, not a folder",
+    "ladle-post with its output folder under a regular file",
+    files={"mold.stl": GOOD_STL, "blocker": b"a regular file where the output folder should go\n"},
+    replace=[('output = "out"', 'output = "blocker/out"')])
 add("post_without_run", "ladle-post", 2,
     "ladle-post: error: @DIR@/out/run/particles.pvd: missing (run ladle-solve on the case first)",
     "ladle-post after ladle-mesh but before ladle-solve (the mesh is a placeholder: it is not read)",
