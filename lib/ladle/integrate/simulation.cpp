@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "ladle/boundary/ghost_update.hpp"
 #include "ladle/core/error.hpp"
@@ -72,12 +73,17 @@ struct Simulation::Impl {
   CellGrid fluid_grid, ghost_grid, wall_grid, inlet_grid;
   // Inlet particles as a neighbour source: fixed density rho0, pressure 0, mass rho0 V.
   std::vector<Real> inlet_rho, inlet_p, inlet_m;
+  std::vector<int> inlet_gate;  ///< gate of each inlet particle, in the inlet grid's order
   std::vector<std::array<Real, 6>> inlet_strain;
   // Leak test: the mesher's signed distance (positive inside the cavity), if given.
   std::optional<ImageGrid> cavity;
   const PointField* sdf = nullptr;
   TaitEos eos{1000.0, 40.0};
-  std::vector<std::uint32_t> identity;
+  // Inlet particles reordered by their grid (identity order for the fused rate loop).
+  std::vector<Vec3> inlet_x, inlet_v;
+  std::vector<std::uint8_t> leaving;  ///< leak test flags, per fluid particle
+  // 1 / rho and p / rho^2 of each source, per step, for the fused rate loop.
+  std::vector<Real> fluid_inv_rho, fluid_p_rho2, ghost_inv_rho, ghost_p_rho2, inlet_inv_rho, inlet_p_rho2;
 
   /// Trilinear (bilinear in 2D) sample of the signed distance at p; +inf without a cavity.
   double signed_distance(const Vec3& p, int dimension) const {
@@ -190,6 +196,7 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
     fluid_.p[i] = p;
   }
   (void)measure;
+  fluid_.shrink_to_fit();
 
   const Real margin = 2.0 * s.h + 2.0 * s.dx;
   Vec3 lo = impl_->lo - Vec3::Constant(margin), hi = impl_->hi + Vec3::Constant(margin);
@@ -203,9 +210,13 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
   }
   impl_->lo = lo;
   impl_->hi = hi;
-  const double cell = 2.0 * s.h;
-  for (CellGrid* g : {&impl_->fluid_grid, &impl_->ghost_grid, &impl_->wall_grid, &impl_->inlet_grid})
-    g->configure(lo, hi, cell, d, s.periodic_axis);
+  // Half-support cells with a 5^d stencil: about 1.7 (3D) / 1.4 (2D) times fewer candidates
+  // than support-size cells with 3^d. The Lennard-Jones walls act only within r0 < h: cells
+  // of h with a 3^d stencil.
+  const double cell = s.h;
+  for (CellGrid* g : {&impl_->fluid_grid, &impl_->ghost_grid, &impl_->inlet_grid})
+    g->configure(lo, hi, cell, d, s.periodic_axis, 2);
+  impl_->wall_grid.configure(lo, hi, std::max(cell, s.lj_r0), d, s.periodic_axis, 1);
 
   // Ghosts and walls never move: sort them by cell once so their sums read memory in order.
   {
@@ -293,8 +304,27 @@ template <class Kernel>
 struct StepKernels {
   static void rates(const Kernel& k, FluidParticles& f, GhostParticles& g, const std::array<SphSource, 3>& sources,
                     const CellGrid& fluid_grid, const CellGrid& wall_grid, const WallParticles& walls,
-                    const MomentumParameters& mp, bool need_strain, DensityDiffusion diffusion) {
+                    const MomentumParameters& mp, bool need_strain, DensityDiffusion diffusion, int dimension) {
     SphTargets ft{&fluid_grid, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr};
+    // The fused loop shares one 1/(r^2 + eta^2) between the diffusion, Eq. (10) and Morris.
+    auto close = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
+    const bool one_eta = close(mp.eta2, mp.av.eta2) && (diffusion.coefficient == 0.0 || close(mp.eta2, diffusion.eta2));
+    if (!need_strain && one_eta) {
+      const bool periodic = fluid_grid.periodic_axis() >= 0;
+      auto run = [&](auto dim, auto per) {
+        fused_rates<decltype(dim)::value, decltype(per)::value>(k, ft, 0, f.size(), sources, &wall_grid,
+                                                                walls.x.data(), mp, diffusion, f.drho.data(),
+                                                                f.a.data());
+      };
+      using T = std::true_type;
+      using F = std::false_type;
+      if (dimension == 2) {
+        if (periodic) run(std::integral_constant<int, 2>{}, T{}); else run(std::integral_constant<int, 2>{}, F{});
+      } else {
+        if (periodic) run(std::integral_constant<int, 3>{}, T{}); else run(std::integral_constant<int, 3>{}, F{});
+      }
+      return;
+    }
     density_rate_and_strain(k, ft, 0, f.size(), sources, f.drho.data(), need_strain ? f.strain.data() : nullptr,
                             diffusion);
     if (need_strain && g.size() > 0) {
@@ -330,14 +360,27 @@ void Simulation::step(Real dt_cap) {
   t0 = clock::now();
   im.fluid_grid.build(fluid_.x);
   fluid_.permute(im.fluid_grid.order());
-  im.fluid_grid.build(fluid_.x);
+  im.fluid_grid.set_identity_order();  // the permuted particles are in cell order: no second sort
   // Inlet particles: positions follow from each gate's travelled distance (section 2.4).
+  // As a source they are read in their grid's order.
   place_inlet_particles(gates_, time_, inlet_);
   im.inlet_rho.assign(inlet_.size(), s.rho0);
   im.inlet_p.assign(inlet_.size(), 0.0);
   im.inlet_m.assign(inlet_.size(), s.rho0 * volume);
   im.inlet_strain.assign(inlet_.size(), {0, 0, 0, 0, 0, 0});
   im.inlet_grid.build(inlet_.x);
+  {
+    const auto& order = im.inlet_grid.order();
+    im.inlet_x.resize(order.size());
+    im.inlet_v.resize(order.size());
+    im.inlet_gate.resize(order.size());
+    for (size_t k = 0; k < order.size(); ++k) {
+      im.inlet_x[k] = inlet_.x[order[k]];
+      im.inlet_v[k] = inlet_.v[order[k]];
+      im.inlet_gate[k] = inlet_.gate[order[k]];
+    }
+    im.inlet_grid.set_identity_order();
+  }
   times_.sort += seconds_since(t0);
 
   // 3. Type II ghosts from their detecting points, Eqs. (13)-(15).
@@ -351,14 +394,39 @@ void Simulation::step(Real dt_cap) {
   CubicSpline cubic(s.h, d);
   WendlandC2 wendland(s.h, d);
   if (s.kernel == KernelChoice::CubicSpline) ghost_pass(cubic); else ghost_pass(wendland);
+  // Inlet particles carry the pressure of the fluid in front of their gate (inlet/gate_inlet.hpp).
+  auto inlet_pass = [&](const auto& kernel) {
+    update_inlet_pressure(kernel, gates_, im.inlet_gate.data(), im.inlet_x.data(), im.inlet_x.size(), fluid_src,
+                          im.fluid_grid, im.eos, s.gravity, volume, im.inlet_rho.data(), im.inlet_p.data(),
+                          im.inlet_m.data());
+  };
+  if (s.kernel == KernelChoice::CubicSpline) inlet_pass(cubic); else inlet_pass(wendland);
   times_.ghosts += seconds_since(t0);
 
   // 4. Rates: Eq. (6), strain rate, Eq. (7) with Eqs. (9), (10), (16).
   t0 = clock::now();
+  auto reciprocals = [](const std::vector<Real>& rho, const std::vector<Real>& p, std::vector<Real>& inv,
+                        std::vector<Real>& p_rho2) {
+    const size_t m = rho.size();
+    inv.resize(m);
+    p_rho2.resize(m);
+#pragma omp parallel for schedule(static) if (m > 16384)
+    for (size_t k = 0; k < m; ++k) {
+      inv[k] = 1.0 / rho[k];
+      p_rho2[k] = p[k] / (rho[k] * rho[k]);
+    }
+  };
+  reciprocals(fluid_.rho, fluid_.p, im.fluid_inv_rho, im.fluid_p_rho2);
+  reciprocals(ghosts_.rho, ghosts_.p, im.ghost_inv_rho, im.ghost_p_rho2);
+  reciprocals(im.inlet_rho, im.inlet_p, im.inlet_inv_rho, im.inlet_p_rho2);
+  fluid_src.inv_rho = im.fluid_inv_rho.data();
+  fluid_src.p_rho2 = im.fluid_p_rho2.data();
   SphSource ghost_src{&im.ghost_grid, ghosts_.x.data(), ghosts_.v.data(), ghosts_.rho.data(), ghosts_.p.data(),
-                      ghosts_.m.data(), ghosts_.strain.data(), ghosts_.active.data()};
-  SphSource inlet_src{&im.inlet_grid, inlet_.x.data(), inlet_.v.data(), im.inlet_rho.data(), im.inlet_p.data(),
-                      im.inlet_m.data(), im.inlet_strain.data(), nullptr};
+                      ghosts_.m.data(), ghosts_.strain.data(), ghosts_.active.data(), im.ghost_inv_rho.data(),
+                      im.ghost_p_rho2.data()};
+  SphSource inlet_src{&im.inlet_grid, im.inlet_x.data(), im.inlet_v.data(), im.inlet_rho.data(), im.inlet_p.data(),
+                      im.inlet_m.data(), im.inlet_strain.data(), nullptr, im.inlet_inv_rho.data(),
+                      im.inlet_p_rho2.data()};
   std::array<SphSource, 3> sources{fluid_src, ghost_src, inlet_src};
   MomentumParameters mp;
   mp.gravity = s.gravity;
@@ -372,10 +440,10 @@ void Simulation::step(Real dt_cap) {
   const DensityDiffusion diffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, 0.01 * s.h * s.h};
   if (s.kernel == KernelChoice::CubicSpline)
     StepKernels<CubicSpline>::rates(cubic, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp, need_strain,
-                                    diffusion);
+                                    diffusion, d);
   else
     StepKernels<WendlandC2>::rates(wendland, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp,
-                                   need_strain, diffusion);
+                                   need_strain, diffusion, d);
   times_.rates += seconds_since(t0);
 
   // 5. Corrector for time n, diagnostics, time step, kick and drift.
@@ -459,17 +527,23 @@ void Simulation::step(Real dt_cap) {
     });
   // Leaks: fluid through the mold wall (signed distance below -r0, beyond the reach of the
   // Lennard-Jones wall) or out of the domain is removed and recorded, never lost silently.
+  // The test runs in parallel; the removals (rare) follow serially, highest index first.
   const double leak_depth = -s.lj_r0;
-  for (size_t i = fluid_.size(); i-- > 0;) {
+  const size_t nl = fluid_.size();
+  im.leaving.resize(nl);
+#pragma omp parallel for schedule(static) if (nl > 4096)
+  for (size_t i = 0; i < nl; ++i) {
     const Vec3& x = fluid_.x[i];
     bool out = false;
     for (int a = 0; a < d; ++a)
       if (a != s.periodic_axis && (x[a] < im.lo[a] || x[a] > im.hi[a])) out = true;
     if (!out && im.signed_distance(x, d) < leak_depth) out = true;
-    if (out) {
-      leaks_.push_back(Leak{time_, fluid_.id[i], x, fluid_.v_half[i]});
-      fluid_.swap_remove(i);
-    }
+    im.leaving[i] = out;
+  }
+  for (size_t i = nl; i-- > 0;) {
+    if (!im.leaving[i]) continue;
+    leaks_.push_back(Leak{time_, fluid_.id[i], fluid_.x[i], fluid_.v_half[i]});
+    fluid_.swap_remove(i);
   }
   times_.inlet += seconds_since(t0);
 }

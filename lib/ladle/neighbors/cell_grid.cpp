@@ -7,8 +7,10 @@
 
 namespace ladle {
 
-void CellGrid::configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis) {
+void CellGrid::configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis,
+                         int reach) {
   dimension_ = dimension;
+  reach_ = reach;
   periodic_axis_ = periodic_axis;
   lo_ = lo;
   cell_size_ = cell_size;
@@ -21,7 +23,7 @@ void CellGrid::configure(const Vec3& lo, const Vec3& hi, double cell_size, int d
     if (a == periodic_axis) {
       // The period must hold a whole number of cells, each at least the support.
       int n = std::max(1, int(std::floor(extent / cell_size)));
-      if (n < 3) throw std::invalid_argument("periodic length shorter than three kernel supports");
+      if (n < 2 * reach + 1) throw std::invalid_argument("periodic length shorter than three kernel supports");
       dims_[static_cast<size_t>(a)] = n;
       period_ = extent;
     } else {

@@ -17,7 +17,10 @@ class CellGrid {
  public:
   /// Cells of size `cell_size` covering [lo, hi] (run coordinates); `dimension` 2 or 3.
   /// `periodic_axis` (-1 none) wraps with period hi - lo along that axis.
-  void configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis = -1);
+  /// `reach` is the stencil's half width in cells: 1 for cells of the search radius, 2 for
+  /// half-size cells (fewer candidates per real neighbour).
+  void configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis = -1,
+                 int reach = 1);
 
   /// Counting sort of `positions` into cells. Afterwards `order()` lists particle indices
   /// cell by cell; `cell_begin(c)`..`cell_end(c)` index into it. Points outside the box are
@@ -32,6 +35,12 @@ class CellGrid {
   std::uint32_t cell_begin(int c) const { return start_[static_cast<size_t>(c)]; }
   std::uint32_t cell_end(int c) const { return start_[static_cast<size_t>(c) + 1]; }
   const std::vector<std::uint32_t>& order() const { return order_; }
+  /// After the particles were reordered by `order()`, the order is the identity and the cell
+  /// starts stay valid: this records that without a second sort.
+  void set_identity_order() {
+    for (size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
+  }
+  int reach() const { return reach_; }
   double cell_size() const { return cell_size_; }
   int periodic_axis() const { return periodic_axis_; }
   double period() const { return period_; }
@@ -52,24 +61,45 @@ class CellGrid {
     while (x >= lo + period_) x -= period_;
   }
 
-  /// Calls f(cell) for each cell in the 3^d stencil around `p`, in memory order.
+  /// Calls f(cell) for each cell in the (2 reach + 1)^d stencil around `p`, in memory order.
   template <class F>
   void for_each_stencil_cell(const Vec3& p, F&& f) const {
     const auto c = coords_of(p);
-    const int kz0 = dimension_ == 3 ? -1 : 0, kz1 = dimension_ == 3 ? 1 : 0;
+    const int r = reach_;
+    const int kz0 = dimension_ == 3 ? -r : 0, kz1 = dimension_ == 3 ? r : 0;
     for (int dk = kz0; dk <= kz1; ++dk) {
       int k = c[2] + dk;
       if (!wrap(k, 2)) continue;
-      for (int dj = -1; dj <= 1; ++dj) {
+      for (int dj = -r; dj <= r; ++dj) {
         int j = c[1] + dj;
         if (!wrap(j, 1)) continue;
-        for (int di = -1; di <= 1; ++di) {
+        for (int di = -r; di <= r; ++di) {
           int i = c[0] + di;
           if (!wrap(i, 0)) continue;
           f(cell_index(i, j, k));
         }
       }
     }
+  }
+
+  /// Calls f(begin, end) for the slots [begin, end) of `order()` that hold the stencil's
+  /// particles, in memory order; the cells of a stencil row that are adjacent in memory come
+  /// as one range. Where the order is the identity, the slots are the particle indices.
+  template <class F>
+  void for_each_stencil_range(const Vec3& p, F&& f) const {
+    std::uint32_t b = 0, e = 0;
+    for_each_stencil_cell(p, [&](int cell) {
+      const std::uint32_t cb = start_[static_cast<size_t>(cell)], ce = start_[static_cast<size_t>(cell) + 1];
+      if (cb == ce) return;
+      if (cb == e) {
+        e = ce;
+        return;
+      }
+      if (e > b) f(b, e);
+      b = cb;
+      e = ce;
+    });
+    if (e > b) f(b, e);
   }
 
   /// Calls f(j) for every particle j in the stencil of `p` (candidates: test the distance).
@@ -95,6 +125,7 @@ class CellGrid {
   double inv_cell_ = 1.0;
   int dimension_ = 3;
   int periodic_axis_ = -1;
+  int reach_ = 1;
   double period_ = 0.0;
   std::array<int, 3> dims_ = {1, 1, 1};
   std::vector<std::uint32_t> start_;

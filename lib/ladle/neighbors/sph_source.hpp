@@ -20,6 +20,8 @@ struct SphSource {
   const Real* m = nullptr;
   const std::array<Real, 6>* strain = nullptr;  ///< may be null (zero strain)
   const std::uint8_t* active = nullptr;         ///< may be null (all active)
+  const Real* inv_rho = nullptr;                ///< 1 / rho, for the fused rate loop
+  const Real* p_rho2 = nullptr;                 ///< p / rho^2, for the fused rate loop
   bool empty() const { return grid == nullptr || grid->order().empty(); }
 };
 

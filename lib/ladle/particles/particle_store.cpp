@@ -6,7 +6,9 @@ namespace {
 template <class T, class S>
 void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order, S& scratch) {
   scratch.resize(field.size());
-  for (size_t k = 0; k < order.size(); ++k) scratch[k] = field[order[k]];
+  const size_t n = order.size();
+#pragma omp parallel for schedule(static) if (n > 16384)
+  for (size_t k = 0; k < n; ++k) scratch[k] = field[order[k]];
   field.swap(scratch);
 }
 template <class T>
@@ -45,6 +47,13 @@ size_t FluidParticles::push(const Vec3& pos, const Vec3& vel, Real density, Real
   return i;
 }
 
+void FluidParticles::shrink_to_fit() {
+  for (auto* f : {&x, &v, &v_half, &a, &a_prev}) f->shrink_to_fit();
+  for (auto* f : {&rho, &rho_half, &drho, &drho_prev, &p, &m}) f->shrink_to_fit();
+  strain.shrink_to_fit();
+  id.shrink_to_fit();
+}
+
 void FluidParticles::swap_remove(size_t i) {
   remove_at(x, i);
   remove_at(v, i);
@@ -62,23 +71,18 @@ void FluidParticles::swap_remove(size_t i) {
 }
 
 void FluidParticles::permute(const std::vector<std::uint32_t>& order) {
+  // a, drho and strain are rates: each step recomputes them before they are read, so they
+  // are not carried through the reorder (their values after permute() are stale).
   apply(x, order, scratch_vec_);
   apply(v, order, scratch_vec_);
   apply(v_half, order, scratch_vec_);
-  apply(a, order, scratch_vec_);
   apply(a_prev, order, scratch_vec_);
   apply(rho, order, scratch_real_);
   apply(rho_half, order, scratch_real_);
-  apply(drho, order, scratch_real_);
   apply(drho_prev, order, scratch_real_);
   apply(p, order, scratch_real_);
   apply(m, order, scratch_real_);
-  std::vector<std::array<Real, 6>> s(strain.size());
-  for (size_t k = 0; k < order.size(); ++k) s[k] = strain[order[k]];
-  strain.swap(s);
-  std::vector<std::int64_t> ids(id.size());
-  for (size_t k = 0; k < order.size(); ++k) ids[k] = id[order[k]];
-  id.swap(ids);
+  apply(id, order, scratch_id_);
 }
 
 }  // namespace ladle

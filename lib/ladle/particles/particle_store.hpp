@@ -37,14 +37,18 @@ struct FluidParticles {
   void resize(size_t n);
   /// Appends one particle at rest state values; returns its index.
   size_t push(const Vec3& pos, const Vec3& vel, Real density, Real mass, std::int64_t pid);
+  /// Returns the spare capacity of every field (after the initial fill by push()).
+  void shrink_to_fit();
   /// Removes particle i by moving the last one into its place.
   void swap_remove(size_t i);
-  /// Reorders every field: new[k] = old[order[k]].
+  /// Reorders the state fields: new[k] = old[order[k]]; the rates a, drho and strain are left
+  /// stale (recomputed each step before use). No allocation once the scratch has grown.
   void permute(const std::vector<std::uint32_t>& order);
 
  private:
   std::vector<Vec3> scratch_vec_;
   std::vector<Real> scratch_real_;
+  std::vector<std::int64_t> scratch_id_;
 };
 
 struct GhostParticles {

@@ -161,4 +161,125 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
   }
 }
 
+
+/// The fast path when no strain rate is needed (Morris or no laminar viscosity): Eq. (6) with
+/// the density diffusion and Eq. (7) with Eq. (16) in one pass over each target's neighbours.
+/// The pair terms are those of density_rate_and_strain and acceleration above, rearranged:
+/// one reciprocal 1/(r^2 + eta^2) serves the diffusion, Eq. (10) and Morris (the caller checks
+/// that their eta^2 agree), and 1/rho_j, p_j/rho_j^2 come precomputed with the sources.
+/// Every source must be ordered by its grid (order() the identity), so a stencil row is one
+/// contiguous index range. Candidates are filtered into a per-thread list of real neighbours,
+/// then a SIMD loop runs the physics on the real pairs only.
+/// D is the dimension (the z components are skipped in 2D), Periodic selects the minimum image.
+template <int D, bool Periodic, class Kernel, size_t NS>
+void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
+                 const std::array<SphSource, NS>& sources, const CellGrid* wall_grid, const Vec3* wall_x,
+                 const MomentumParameters& mp, DensityDiffusion diffusion, Real* drho_out, Vec3* a_out) {
+  const double support2 = kernel.support() * kernel.support();
+  const double r0_2 = mp.lj.r0 * mp.lj.r0;
+  const double two_mu = mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0;
+  const double eta2 = mp.eta2;
+  const double av_alpha_c = mp.av.alpha * mp.sound_speed, av_beta = mp.av.beta, av_h = mp.av.h;
+  const CellGrid& wg = *t.wrap_grid;
+  const double period = wg.period();
+  const int pa = wg.periodic_axis();
+  auto wrap = [&](double (&dd)[3]) {
+    if constexpr (Periodic) {
+      double& x = dd[pa];
+      if (x > 0.5 * period) x -= period;
+      else if (x < -0.5 * period) x += period;
+    }
+  };
+#pragma omp parallel if (end - begin > 4096)
+  {
+    std::vector<std::uint32_t> nb;  // per thread, reused by all its targets
+    nb.reserve(1024);
+#pragma omp for schedule(static)
+    for (size_t i = begin; i < end; ++i) {
+      const double xi0 = t.x[i][0], xi1 = t.x[i][1], xi2 = t.x[i][2];
+      const double vi0 = t.v[i][0], vi1 = t.v[i][1], vi2 = t.v[i][2];
+      const double rhoi = t.rho[i];
+      const double inv_rhoi = 1.0 / rhoi;
+      const double pi_r2 = t.p[i] / (rhoi * rhoi);
+      double drho = 0.0, diffuse = 0.0;
+      double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
+      for (const SphSource& s : sources) {
+        if (s.empty()) continue;
+        // 1. Candidates to real neighbours (0 < r < support), branch-free compaction.
+        size_t count = 0;
+        const double* sx = s.x[0].data();
+        s.grid->for_each_stencil_range(t.x[i], [&](std::uint32_t b, std::uint32_t e) {
+          if (nb.size() < count + (e - b)) nb.resize(2 * (count + (e - b)));
+          std::uint32_t* out = nb.data();
+          for (std::uint32_t j = b; j < e; ++j) {
+            double dd[3] = {xi0 - sx[3 * j], xi1 - sx[3 * j + 1], D == 3 ? xi2 - sx[3 * j + 2] : 0.0};
+            wrap(dd);
+            double r2 = dd[0] * dd[0] + dd[1] * dd[1];
+            if constexpr (D == 3) r2 += dd[2] * dd[2];
+            out[count] = j;
+            count += (r2 < support2) & (r2 != 0.0) & (!s.active || s.active[j] != 0);
+          }
+        });
+        // 2. The pair terms on the real neighbours.
+        const std::uint32_t* nbp = nb.data();
+        const double* sv = s.v[0].data();
+        const double* sm = s.m;
+        const double* srho = s.rho;
+        const double* sinv = s.inv_rho;
+        const double* sprho2 = s.p_rho2;
+#pragma omp simd reduction(+ : drho, diffuse, acc0, acc1, acc2)
+        for (size_t q = 0; q < count; ++q) {
+          const std::uint32_t j = nbp[q];
+          double dd[3] = {xi0 - sx[3 * j], xi1 - sx[3 * j + 1], D == 3 ? xi2 - sx[3 * j + 2] : 0.0};
+          wrap(dd);
+          double r2 = dd[0] * dd[0] + dd[1] * dd[1];
+          if constexpr (D == 3) r2 += dd[2] * dd[2];
+          const double fac = kernel.grad_factor(std::sqrt(r2));
+          const double g0 = fac * dd[0], g1 = fac * dd[1], g2 = fac * dd[2];
+          const double mj = sm[j], rhoj = srho[j], inv_rhoj = sinv[j];
+          const double vij0 = vi0 - sv[3 * j], vij1 = vi1 - sv[3 * j + 1], vij2 = D == 3 ? vi2 - sv[3 * j + 2] : 0.0;
+          double vg = vij0 * g0 + vij1 * g1;
+          double dg = dd[0] * g0 + dd[1] * g1;
+          double xv = dd[0] * vij0 + dd[1] * vij1;
+          if constexpr (D == 3) {
+            vg += vij2 * g2;
+            dg += dd[2] * g2;
+            xv += dd[2] * vij2;
+          }
+          const double inv_r2e = 1.0 / (r2 + eta2);
+          drho += mj * vg;  // -= m_j v_ji . g
+          diffuse -= (rhoj - rhoi) * dg * inv_r2e * (mj * inv_rhoj);
+          // Eq. (10): Pi_ij = (-alpha c phi + beta phi^2) / rho_mean where x_ij . v_ij < 0.
+          const double phi = av_h * xv * inv_r2e;
+          const double pi_ij = xv < 0.0 ? (-av_alpha_c * phi + av_beta * phi * phi) / (0.5 * (rhoi + rhoj)) : 0.0;
+          const double fp = mj * (pi_r2 + sprho2[j] + pi_ij);
+          const double fv = mj * two_mu * dg * inv_r2e * inv_rhoi * inv_rhoj;  // Morris et al. (1997)
+          acc0 += fv * vij0 - fp * g0;
+          acc1 += fv * vij1 - fp * g1;
+          if constexpr (D == 3) acc2 += fv * vij2 - fp * g2;
+        }
+      }
+      if (wall_grid && !wall_grid->order().empty()) {
+        const auto& order = wall_grid->order();
+        wall_grid->for_each_stencil_range(t.x[i], [&](std::uint32_t b, std::uint32_t e) {
+          for (std::uint32_t k = b; k < e; ++k) {
+            const Vec3& xw = wall_x[order[k]];
+            double dd[3] = {xi0 - xw[0], xi1 - xw[1], D == 3 ? xi2 - xw[2] : 0.0};
+            wrap(dd);
+            double r2 = dd[0] * dd[0] + dd[1] * dd[1];
+            if constexpr (D == 3) r2 += dd[2] * dd[2];
+            if (r2 > r0_2 || r2 == 0.0) continue;
+            const double f = mp.lj.factor(std::sqrt(r2));
+            acc0 += f * dd[0];
+            acc1 += f * dd[1];
+            if constexpr (D == 3) acc2 += f * dd[2];
+          }
+        });
+      }
+      drho_out[i] = drho + diffusion.coefficient * diffuse;
+      a_out[i] = Vec3(mp.gravity[0] + acc0, mp.gravity[1] + acc1, mp.gravity[2] + acc2);
+    }
+  }
+}
+
 }  // namespace ladle

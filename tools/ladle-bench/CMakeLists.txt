@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+# ladle-bench: solver throughput on box dam breaks (scripts/bench). Uses the CAD-free box
+# builder of tests/support.
+add_executable(ladle-bench main.cpp)
+target_include_directories(ladle-bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(ladle-bench PRIVATE ladle_core)

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: MIT
+// ladle-bench: particle-steps per second of the solver on dam breaks in a box tank (no CAD),
+// for 1 and 2 threads, with the per-phase split, neighbour statistics and memory per particle.
+//
+//   ladle-bench                 # all cases
+//   ladle-bench 3d-1.73 2d-1.41 # selected cases; --steps N overrides the step count
+//
+// The figures are printed; nothing fails on time.
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ladle/integrate/simulation.hpp"
+#include "ladle/neighbors/cell_grid.hpp"
+#include "support/box_case.hpp"
+
+using namespace ladle;
+
+namespace {
+
+struct BenchCase {
+  std::string name;
+  int dimension;
+  KernelChoice kernel;
+  double h_ratio;
+  int steps;
+};
+
+/// DualSPHysics 01_DamBreak-like: tank 1.6 x 0.4 (height) x 0.67, column 0.4 x 0.3 x 0.67 (3D);
+/// the 2D case is its x-y section.
+struct Built {
+  SolverSettings settings;
+  PointCloud mesh;
+  ImageGrid cavity;
+};
+
+Built build_case(const BenchCase& c) {
+  const double g = 9.81;
+  test::BoxCase box;
+  box.dimension = c.dimension;
+  box.dx = c.dimension == 3 ? 0.4 / 47.0 : 0.4 / 300.0;
+  const double depth = c.dimension == 3 ? 0.67 : 0.0;
+  box.hi = Vec3(1.6, 0.4, depth);
+  box.fluid_hi = Vec3(0.4, 0.3, depth);
+  SolverSettings s;
+  s.dimension = c.dimension;
+  s.dx = box.dx;
+  s.h = c.h_ratio * box.dx;
+  s.kernel = c.kernel;
+  s.rho0 = 1000;
+  s.sound_speed = 10 * std::sqrt(2 * g * 0.3);
+  s.viscosity = 1e-3;
+  s.gravity = Vec3(0, -g, 0);
+  s.lj_r0 = 0.25 * box.dx;
+  s.alpha = 0.02;
+  s.end_time = 1e9;
+  box.support = 2 * s.h;
+  Built b{s, test::make_box_particles(box), test::make_box_cavity(box)};
+  return b;
+}
+
+/// Candidate pairs (5^d stencil of h cells, as the solver) and real pairs (r < 2h) of the fluid targets
+/// against fluid and active ghosts, counted outside the solver so any solver version compares.
+void pair_statistics(const Simulation& sim, double& real, double& candidates) {
+  const auto& f = sim.fluid();
+  const auto& gh = sim.ghosts();
+  const auto& s = sim.settings();
+  const double support = 2 * s.h, s2 = support * support;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const auto& x : f.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  for (const auto& x : gh.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  lo -= Vec3::Constant(support);
+  hi += Vec3::Constant(support);
+  if (s.dimension == 2) { lo.z() = -support; hi.z() = support; }
+  CellGrid fg, gg;
+  // As the solver: cells of h (half the support), a 5^d stencil.
+  fg.configure(lo, hi, 0.5 * support, s.dimension, -1, 2);
+  gg.configure(lo, hi, 0.5 * support, s.dimension, -1, 2);
+  fg.build(f.x);
+  gg.build(gh.x);
+  double r = 0, c = 0;
+#pragma omp parallel for reduction(+ : r, c)
+  for (size_t i = 0; i < f.size(); ++i) {
+    fg.for_each_candidate(f.x[i], [&](std::uint32_t j) {
+      c += 1;
+      const double d2 = (f.x[i] - f.x[j]).squaredNorm();
+      if (d2 < s2 && d2 > 0) r += 1;
+    });
+    gg.for_each_candidate(f.x[i], [&](std::uint32_t j) {
+      if (!gh.active[j]) return;
+      c += 1;
+      const double d2 = (f.x[i] - gh.x[j]).squaredNorm();
+      if (d2 < s2) r += 1;
+    });
+  }
+  real = r;
+  candidates = c;
+}
+
+template <class T>
+double cap(const std::vector<T>& v) { return double(v.capacity() * sizeof(T)); }
+
+/// Bytes held by the particle arrays the solver reads (grids and scratch not included).
+double particle_bytes(const Simulation& sim) {
+  const auto& f = sim.fluid();
+  const auto& g = sim.ghosts();
+  const auto& w = sim.walls();
+  const auto& in = sim.inlet();
+  double b = cap(f.x) + cap(f.v) + cap(f.v_half) + cap(f.a) + cap(f.a_prev) + cap(f.rho) + cap(f.rho_half) +
+             cap(f.drho) + cap(f.drho_prev) + cap(f.p) + cap(f.m) + cap(f.strain) + cap(f.id);
+  b += cap(g.x) + cap(g.detecting_point) + cap(g.normal) + cap(g.v) + cap(g.rho) + cap(g.p) + cap(g.m) +
+       cap(g.strain) + cap(g.active);
+  b += cap(w.x) + cap(w.normal) + cap(w.measure);
+  b += cap(in.x) + cap(in.v) + cap(in.gate) + cap(in.layer);
+  return b;
+}
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_stime.tv_usec);
+}
+
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) * 1024.0;
+}
+
+void run_case(const BenchCase& c, int steps_override) {
+  const int steps = steps_override > 0 ? steps_override : c.steps;
+  const double rss_before = peak_rss_bytes();
+  Built b = build_case(c);
+  std::printf("\n== %s: %dD dam break, %s, h = %.2f dx, %d steps ==\n", c.name.c_str(), c.dimension,
+              c.kernel == KernelChoice::CubicSpline ? "cubic spline" : "Wendland C2", c.h_ratio, steps);
+  double rate[3] = {0, 0, 0};
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation sim(b.settings, b.mesh, &b.cavity);
+    sim.step();  // first step: first-touch of scratch, not timed
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
+    for (int k = 0; k < steps; ++k) sim.step();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpu_seconds() - c0;
+    const size_t nf = sim.fluid().size(), ng = sim.ghosts().size(), nw = sim.walls().size();
+    const size_t total = nf + ng + nw;
+    rate[threads] = double(total) * steps / wall;
+    if (threads == 1) {
+      double real = 0, cand = 0;
+      pair_statistics(sim, real, cand);
+      std::printf("particles: %zu (fluid %zu, ghost %zu, wall %zu)\n", total, nf, ng, nw);
+      std::printf("pairs per step: real %.4g (%.1f per fluid particle), candidates tested %.4g (%.2f per real pair)\n",
+                  real, real / double(nf), cand, cand / real);
+      std::printf("memory: particle arrays %.0f B/particle; peak RSS %.0f B/particle (process, setup included)\n",
+                  particle_bytes(sim) / double(total), (peak_rss_bytes() - 0.0 * rss_before) / double(total));
+    }
+    const auto& t = sim.phase_times();
+    const double sum = t.predict + t.sort + t.ghosts + t.rates + t.integrate + t.inlet;
+    // On a shared machine the wall time includes time the cores gave to other work; the CPU
+    // time (all threads, OpenMP spin-waits included) gives the per-core rate that the
+    // machine's own load does not dilute.
+    std::printf("%d thread%s: %.3f s wall, %.3f s CPU; %.4g particle-steps/s (fluid only %.4g); per CPU-second %.4g; "
+                "phases %%: predict %.1f sort %.1f ghosts %.1f rates %.1f integrate %.1f inlet %.1f\n",
+                threads, threads > 1 ? "s" : " ", wall, cpu, rate[threads], double(nf) * steps / wall,
+                double(total) * steps / cpu,
+                100 * t.predict / sum, 100 * t.sort / sum, 100 * t.ghosts / sum, 100 * t.rates / sum,
+                100 * t.integrate / sum, 100 * t.inlet / sum);
+  }
+  std::printf("speed-up 2 threads / 1: %.2f\n", rate[2] / rate[1]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<BenchCase> cases = {
+      {"3d-1.73", 3, KernelChoice::CubicSpline, 1.73, 20},
+      {"3d-1.30", 3, KernelChoice::CubicSpline, 1.30, 20},
+      {"2d-1.41", 2, KernelChoice::WendlandC2, 1.41, 100},
+      {"2d-1.30", 2, KernelChoice::WendlandC2, 1.30, 100},
+  };
+  std::vector<std::string> wanted;
+  int steps = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--list")) { for (auto& c : cases) std::printf("%s\n", c.name.c_str()); return 0; }
+    else wanted.emplace_back(argv[i]);
+  }
+  std::printf("ladle-bench: particle-steps/s count fluid + ghost + wall particles (DualSPHysics counts fluid + boundary)\n");
+  for (const auto& c : cases) {
+    bool run = wanted.empty();
+    for (auto& w : wanted) run = run || w == c.name;
+    if (run) run_case(c, steps);
+  }
+  return 0;
+}
