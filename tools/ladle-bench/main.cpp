@@ -136,7 +136,6 @@ double peak_rss_bytes() {
 
 void run_case(const BenchCase& c, int steps_override) {
   const int steps = steps_override > 0 ? steps_override : c.steps;
-  const double rss_before = peak_rss_bytes();
   Built b = build_case(c);
   std::printf("\n== %s: %dD dam break, %s, h = %.2f dx, %d steps ==\n", c.name.c_str(), c.dimension,
               c.kernel == KernelChoice::CubicSpline ? "cubic spline" : "Wendland C2", c.h_ratio, steps);
@@ -159,8 +158,10 @@ void run_case(const BenchCase& c, int steps_override) {
       std::printf("particles: %zu (fluid %zu, ghost %zu, wall %zu)\n", total, nf, ng, nw);
       std::printf("pairs per step: real %.4g (%.1f per fluid particle), candidates tested %.4g (%.2f per real pair)\n",
                   real, real / double(nf), cand, cand / real);
-      std::printf("memory: particle arrays %.0f B/particle; peak RSS %.0f B/particle (process, setup included)\n",
-                  particle_bytes(sim) / double(total), (peak_rss_bytes() - 0.0 * rss_before) / double(total));
+      std::printf("memory: solver %.0f B/particle (particle arrays %.0f, grids and scratch included); peak RSS %.0f "
+                  "B/particle (whole process: the mesh and cavity image of the setup included)\n",
+                  double(sim.memory_bytes()) / double(total), particle_bytes(sim) / double(total),
+                  peak_rss_bytes() / double(total));
     }
     const auto& t = sim.phase_times();
     const double sum = t.predict + t.sort + t.ghosts + t.rates + t.integrate + t.inlet;

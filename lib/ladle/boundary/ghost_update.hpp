@@ -39,7 +39,7 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
                    const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp) {
   const double support2 = kernel.support() * kernel.support();
   const bool periodic = wrap_grid.periodic_axis() >= 0;
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
+#pragma omp parallel for schedule(static) if (end - begin > 1024)
   for (size_t a = begin; a < end; ++a) {
     const Vec3 xa = g.detecting_point[a];
     double wsum = 0.0, psum = 0.0, rsum = 0.0;

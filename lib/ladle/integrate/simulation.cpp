@@ -146,6 +146,8 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
     gates_[g].dx = s.dx;
     gates_[g].dimension = d;
   }
+  const bool need_strain = s.viscosity > 0 && s.viscosity_model == ViscosityModel::StrainRate;
+  fluid_.with_strain = need_strain;  // the strain rate is stored only where the model reads it
   std::vector<std::pair<Vec3, Real>> blocks;  // fluid: position, depth below its block's top
   for (size_t i = 0; i < mesh.points.size(); ++i) {
     const Vec3 x = mesh.points[i];
@@ -238,7 +240,7 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
     ghosts_.p.assign(n, 0.0);
     ghosts_.volume = volume;
     ghosts_.m.assign(n, s.rho0 * volume);
-    ghosts_.strain.assign(n, {0, 0, 0, 0, 0, 0});
+    if (need_strain) ghosts_.strain.assign(n, {0, 0, 0, 0, 0, 0});
     ghosts_.active.assign(n, 0);
     impl_->wall_grid.build(walls_.x);
   }
@@ -290,6 +292,23 @@ PointCloud Simulation::snapshot() const {
   c.metadata["dx"] = std::to_string(settings_.dx);
   c.metadata["h"] = std::to_string(settings_.h);
   return c;
+}
+
+size_t Simulation::memory_bytes() const {
+  auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  const Impl& im = *impl_;
+  size_t b = fluid_.memory_bytes();
+  b += c(ghosts_.x) + c(ghosts_.detecting_point) + c(ghosts_.normal) + c(ghosts_.v) + c(ghosts_.rho) + c(ghosts_.p) +
+       c(ghosts_.m) + c(ghosts_.strain) + c(ghosts_.active);
+  b += c(walls_.x) + c(walls_.normal) + c(walls_.measure);
+  b += c(inlet_.x) + c(inlet_.v) + c(inlet_.gate) + c(inlet_.layer);
+  for (const CellGrid* g : {&im.fluid_grid, &im.ghost_grid, &im.wall_grid, &im.inlet_grid}) b += g->memory_bytes();
+  b += c(im.inlet_rho) + c(im.inlet_p) + c(im.inlet_m) + c(im.inlet_strain) + c(im.inlet_x) + c(im.inlet_v) +
+       c(im.leaving);
+  for (const auto* v : {&im.fluid_inv_rho, &im.fluid_p_rho2, &im.ghost_inv_rho, &im.ghost_p_rho2, &im.inlet_inv_rho,
+                        &im.inlet_p_rho2})
+    b += c(*v);
+  return b;
 }
 
 Real Simulation::fluid_volume() const {
@@ -367,7 +386,7 @@ void Simulation::step(Real dt_cap) {
   im.inlet_rho.assign(inlet_.size(), s.rho0);
   im.inlet_p.assign(inlet_.size(), 0.0);
   im.inlet_m.assign(inlet_.size(), s.rho0 * volume);
-  im.inlet_strain.assign(inlet_.size(), {0, 0, 0, 0, 0, 0});
+  if (fluid_.with_strain) im.inlet_strain.assign(inlet_.size(), {0, 0, 0, 0, 0, 0});
   im.inlet_grid.build(inlet_.x);
   {
     const auto& order = im.inlet_grid.order();
@@ -386,7 +405,7 @@ void Simulation::step(Real dt_cap) {
   // 3. Type II ghosts from their detecting points, Eqs. (13)-(15).
   t0 = clock::now();
   SphSource fluid_src{&im.fluid_grid, fluid_.x.data(), fluid_.v.data(), fluid_.rho.data(), fluid_.p.data(),
-                      fluid_.m.data(), fluid_.strain.data(), nullptr};
+                      fluid_.m.data(), fluid_.with_strain ? fluid_.strain.data() : nullptr, nullptr};
   GhostUpdateParameters gp{s.wall, s.ghost_pressure, s.gravity, 0.05};
   auto ghost_pass = [&](const auto& kernel) {
     update_ghosts(kernel, ghosts_, 0, ghosts_.size(), fluid_src, im.fluid_grid, im.eos, gp);
@@ -422,10 +441,10 @@ void Simulation::step(Real dt_cap) {
   fluid_src.inv_rho = im.fluid_inv_rho.data();
   fluid_src.p_rho2 = im.fluid_p_rho2.data();
   SphSource ghost_src{&im.ghost_grid, ghosts_.x.data(), ghosts_.v.data(), ghosts_.rho.data(), ghosts_.p.data(),
-                      ghosts_.m.data(), ghosts_.strain.data(), ghosts_.active.data(), im.ghost_inv_rho.data(),
+                      ghosts_.m.data(), ghosts_.strain.empty() ? nullptr : ghosts_.strain.data(), ghosts_.active.data(), im.ghost_inv_rho.data(),
                       im.ghost_p_rho2.data()};
   SphSource inlet_src{&im.inlet_grid, im.inlet_x.data(), im.inlet_v.data(), im.inlet_rho.data(), im.inlet_p.data(),
-                      im.inlet_m.data(), im.inlet_strain.data(), nullptr, im.inlet_inv_rho.data(),
+                      im.inlet_m.data(), im.inlet_strain.empty() ? nullptr : im.inlet_strain.data(), nullptr, im.inlet_inv_rho.data(),
                       im.inlet_p_rho2.data()};
   std::array<SphSource, 3> sources{fluid_src, ghost_src, inlet_src};
   MomentumParameters mp;

@@ -80,6 +80,8 @@ class Simulation {
     double predict = 0, sort = 0, ghosts = 0, rates = 0, integrate = 0, inlet = 0;
   };
   const PhaseTimes& phase_times() const { return times_; }
+  /// Bytes held by the solver's particle arrays, grids and scratch (container capacities).
+  size_t memory_bytes() const;
 
  private:
   struct Impl;

@@ -41,6 +41,11 @@ class CellGrid {
     for (size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
   }
   int reach() const { return reach_; }
+  /// Bytes held (capacities of the cell starts, order and scratch).
+  size_t memory_bytes() const {
+    return (start_.capacity() + order_.capacity() + fill_.capacity()) * sizeof(std::uint32_t) +
+           cell_of_particle_.capacity() * sizeof(int);
+  }
   double cell_size() const { return cell_size_; }
   int periodic_axis() const { return periodic_axis_; }
   double period() const { return period_; }

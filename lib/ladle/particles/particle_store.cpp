@@ -30,7 +30,7 @@ void FluidParticles::resize(size_t n) {
   drho_prev.resize(n, 0.0);
   p.resize(n, 0.0);
   m.resize(n, 0.0);
-  strain.resize(n, {0, 0, 0, 0, 0, 0});
+  if (with_strain) strain.resize(n, {0, 0, 0, 0, 0, 0});
   id.resize(n, -1);
 }
 
@@ -45,6 +45,15 @@ size_t FluidParticles::push(const Vec3& pos, const Vec3& vel, Real density, Real
   m[i] = mass;
   id[i] = pid;
   return i;
+}
+
+size_t FluidParticles::memory_bytes() const {
+  size_t b = 0;
+  for (auto* f : {&x, &v, &v_half, &a, &a_prev, &scratch_vec_}) b += f->capacity() * sizeof(Vec3);
+  for (auto* f : {&rho, &rho_half, &drho, &drho_prev, &p, &m, &scratch_real_}) b += f->capacity() * sizeof(Real);
+  b += strain.capacity() * sizeof(strain[0]);
+  b += (id.capacity() + scratch_id_.capacity()) * sizeof(std::int64_t);
+  return b;
 }
 
 void FluidParticles::shrink_to_fit() {
@@ -66,7 +75,7 @@ void FluidParticles::swap_remove(size_t i) {
   remove_at(drho_prev, i);
   remove_at(p, i);
   remove_at(m, i);
-  remove_at(strain, i);
+  if (with_strain) remove_at(strain, i);
   remove_at(id, i);
 }
 

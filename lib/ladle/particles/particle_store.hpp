@@ -32,8 +32,12 @@ struct FluidParticles {
   std::vector<Real> m;         ///< kg
   std::vector<std::array<Real, 6>> strain;  ///< shear strain rate eps^{ab} (xx yy zz xy xz yz), 1/s
   std::vector<std::int64_t> id;
+  /// Whether `strain` is kept (the strain-rate viscosity model only); otherwise it stays empty.
+  bool with_strain = true;
 
   size_t size() const { return x.size(); }
+  /// Bytes held by the fields and the reorder scratch (capacities).
+  size_t memory_bytes() const;
   void resize(size_t n);
   /// Appends one particle at rest state values; returns its index.
   size_t push(const Vec3& pos, const Vec3& vel, Real density, Real mass, std::int64_t pid);

@@ -110,7 +110,8 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
     const Vec3 vi = t.v[i];
     const double rhoi = t.rho[i];
     const double pi_r2 = t.p[i] / (rhoi * rhoi);
-    const auto& ei = target_strain[i];
+    static constexpr std::array<Real, 6> kNoStrain{};
+    const auto& ei = target_strain ? target_strain[i] : kNoStrain;
     Vec3 acc = mp.gravity;
     for (const SphSource& s : sources) {
       if (s.empty()) continue;
@@ -190,7 +191,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       else if (x < -0.5 * period) x += period;
     }
   };
-#pragma omp parallel if (end - begin > 4096)
+#pragma omp parallel if (end - begin > 512)  // a few microseconds per target: worth two threads early
   {
     std::vector<std::uint32_t> nb;  // per thread, reused by all its targets
     nb.reserve(1024);
