@@ -182,10 +182,10 @@ void run_case(const BenchCase& c, int steps_override) {
 
 int main(int argc, char** argv) {
   const std::vector<BenchCase> cases = {
-      {"3d-1.73", 3, KernelChoice::CubicSpline, 1.73, 20},
-      {"3d-1.30", 3, KernelChoice::CubicSpline, 1.30, 20},
-      {"2d-1.41", 2, KernelChoice::WendlandC2, 1.41, 100},
-      {"2d-1.30", 2, KernelChoice::WendlandC2, 1.30, 100},
+      {"3d-1.73", 3, KernelChoice::CubicSpline, 1.73, 10},
+      {"3d-1.30", 3, KernelChoice::CubicSpline, 1.30, 10},
+      {"2d-1.41", 2, KernelChoice::WendlandC2, 1.41, 60},
+      {"2d-1.30", 2, KernelChoice::WendlandC2, 1.30, 60},
   };
   std::vector<std::string> wanted;
   int steps = 0;

@@ -429,8 +429,7 @@ void Simulation::step(Real dt_cap) {
     const size_t m = rho.size();
     inv.resize(m);
     p_rho2.resize(m);
-#pragma omp parallel for schedule(static) if (m > 16384)
-    for (size_t k = 0; k < m; ++k) {
+    for (size_t k = 0; k < m; ++k) {  // serial: a stream, not worth a synchronisation
       inv[k] = 1.0 / rho[k];
       p_rho2[k] = p[k] / (rho[k] * rho[k]);
     }

@@ -6,8 +6,9 @@ namespace {
 template <class T, class S>
 void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order, S& scratch) {
   scratch.resize(field.size());
+  // Serial on purpose: a memory-bound copy gains little from a second thread, and each
+  // parallel region costs a synchronisation that a loaded machine makes expensive.
   const size_t n = order.size();
-#pragma omp parallel for schedule(static) if (n > 16384)
   for (size_t k = 0; k < n; ++k) scratch[k] = field[order[k]];
   field.swap(scratch);
 }

@@ -195,7 +195,9 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
   {
     std::vector<std::uint32_t> nb;  // per thread, reused by all its targets
     nb.reserve(1024);
-#pragma omp for schedule(static)
+    // Dynamic chunks: on a shared machine a descheduled thread's share is taken by the other.
+    // Each target's sums run in a fixed order whatever thread does them.
+#pragma omp for schedule(dynamic, 256)
     for (size_t i = begin; i < end; ++i) {
       const double xi0 = t.x[i][0], xi1 = t.x[i][1], xi2 = t.x[i][2];
       const double vi0 = t.v[i][0], vi1 = t.v[i][1], vi2 = t.v[i][2];
