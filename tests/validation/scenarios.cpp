@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -82,6 +83,7 @@ void run(StillWater& w) {
   SolverSettings s = base_settings(w.dimension, w.dx, 1000.0, 10 * std::sqrt(kG * w.depth), 1e-3,
                                    Vec3(0, -kG, 0), w.wall);
   s.alpha = 0.05;
+  if (std::getenv("LADLE_DELTA")) s.density_diffusion = std::atof(std::getenv("LADLE_DELTA"));
   box.support = 2 * s.h;
   PointCloud mesh = test::make_box_particles(box);
   ImageGrid cavity = test::make_box_cavity(box);

@@ -24,9 +24,11 @@ struct FillResult {
   double injected_particles = 0;
 };
 
-/// Runs a seed case at `dx` until `t_end`, watching for fluid at y >= 54 mm - 1.5 dx with
-/// |x| in [x_lo, x_hi] (mm).
-FillResult run_seed(const std::string& case_name, double dx, double t_end, double x_lo, double x_hi) {
+/// Runs a seed case at `dx` until `t_end`. With `level_band`, t_reach is when the level in the
+/// side bands reaches the bar's underside (y = 54 mm); otherwise the first time fluid lies at
+/// y >= 54 mm - 1.5 dx with |x| in [x_lo, x_hi] (mm).
+FillResult run_seed(const std::string& case_name, double dx, double t_end, double x_lo, double x_hi,
+                    bool level_band = false) {
   CaseConfig c = read_case(std::string(LADLE_SOURCE_DIR) + "/data/cases/" + case_name + ".toml");
   c.dx = dx;
   MeshResult mesh = build_mesh(c);
@@ -38,7 +40,15 @@ FillResult run_seed(const std::string& case_name, double dx, double t_end, doubl
     sim.step();
     for (const auto& g : sim.gates())
       r.worst_balance = std::max(r.worst_balance, std::abs(g.injected_volume() - g.scheduled_volume) / g.layer_volume());
-    if (r.t_reach < 0) {
+    if (level_band && r.t_reach < 0) {
+      // The level beside the obstacle: fluid area in the bands 30 <= |x| <= 45 mm over their
+      // width (no voids there in a slow fill), compared with the bar's underside.
+      double band = 0;
+      for (const Vec3& x : sim.fluid().x)
+        if (std::abs(x.x()) >= 0.030 && std::abs(x.x()) <= 0.045 && x.y() > 0) band += 1;
+      if (band * dx * dx / 0.030 >= 0.054) r.t_reach = sim.time();
+    }
+    if (!level_band && r.t_reach < 0) {
       const auto& f = sim.fluid();
       for (size_t i = 0; i < f.size(); ++i) {
         const double ax = std::abs(f.x[i].x());
@@ -80,8 +90,7 @@ TEST(SeedFill, HighSpeedJetStrikesObstacleAtFreeFlightTime) {
 
 TEST(SeedFill, LowSpeedLevelReachesObstacleAtMassBalanceTime) {
   const double dx = 2.5e-3;
-  // Beside the stem, under the bar: the rising level, not the mound over the gate.
-  FillResult r = run_seed("seed-low-speed", dx, std::getenv("LADLE_T") ? std::atof(std::getenv("LADLE_T")) : 1.40, 10.0, 25.0);
+  FillResult r = run_seed("seed-low-speed", dx, 1.40, 0, 0, true);
   // Mass balance: cavity area below the bar (100 x 54 mm) plus the gate channel (10 x 20 mm)
   // filled at 0.45 m/s through 10 mm.
   const double t_balance = (0.100 * 0.054 + 0.010 * 0.020) / (0.45 * 0.010);

@@ -48,9 +48,9 @@ int main(int argc, char** argv) {
       StillWater w;
       w.dimension = dim;
       w.wall = wall;
-      w.dx = dim == 2 ? (quick ? 0.004 : 0.002) : (quick ? 0.01 : 0.005);
+      w.dx = dim == 2 ? (quick ? 0.004 : 0.002) : (quick ? 0.005 : 0.004);
       w.depth = dim == 2 ? 0.1 : 0.08;
-      w.t_end = dim == 2 ? 1.0 : 0.6;
+      w.t_end = dim == 2 ? 1.5 : 0.6;
       run(w);
       std::fprintf(stderr, "still water %dD %s: worst pressure error %.4f, max speed ratio %.5f, leaks %zu (%.0f s)\n",
                    dim, wn.c_str(), w.worst_pressure_error, w.max_speed_ratio, w.leaks, w.wall_seconds);

@@ -455,7 +455,8 @@ void Simulation::step(Real dt_cap) {
   mp.lj = LennardJones{s.lj_r0, s.lj_b0, s.lj_a, s.lj_b};
   mp.eta2 = 0.01 * s.h * s.h;
   const bool need_strain = s.viscosity > 0 && s.viscosity_model == ViscosityModel::StrainRate;
-  const DensityDiffusion diffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, 0.01 * s.h * s.h};
+  const DensityDiffusion diffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, 0.01 * s.h * s.h,
+                                   s.rho0 * s.gravity / (s.sound_speed * s.sound_speed)};
   if (s.kernel == KernelChoice::CubicSpline)
     StepKernels<CubicSpline>::rates(cubic, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp, need_strain,
                                     diffusion, d);
@@ -543,10 +544,12 @@ void Simulation::step(Real dt_cap) {
     advance_gate(gate, time_ - dt, dt, [&](const Vec3& x, const Vec3& vel) {
       fluid_.push(x, vel, s.rho0, s.rho0 * volume, next_id_++);
     });
-  // Leaks: fluid through the mold wall (signed distance below -r0, beyond the reach of the
-  // Lennard-Jones wall) or out of the domain is removed and recorded, never lost silently.
-  // The test runs in parallel; the removals (rare) follow serially, highest index first.
-  const double leak_depth = -s.lj_r0;
+  // Leaks: a fluid particle stands for the volume dx^d around it; once its centre is more than
+  // dx/2 beyond the mold surface (signed distance below -dx/2) all of that volume has left the
+  // cavity, and it is removed and recorded, never lost silently. Particles in the wall skin
+  // (0 to dx/2 out) are still pushed back by the ghosts and the Lennard-Jones wall. The test
+  // runs in parallel; the removals (rare) follow serially, highest index first.
+  const double leak_depth = -0.5 * s.dx;
   const size_t nl = fluid_.size();
   im.leaving.resize(nl);
 #pragma omp parallel for schedule(static) if (nl > 4096)

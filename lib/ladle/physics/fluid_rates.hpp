@@ -37,9 +37,13 @@ struct SphTargets {
 };
 
 /// Density diffusion coefficient 2 delta h c0 and eta^2 of the term above (0 disables it).
+/// The density differences are taken less their hydrostatic part, rho0 g . (x_j - x_i) / c0^2
+/// (Fourtakas et al. 2019, as in DualSPHysics): Molteni & Colagrossi's term alone diffuses the
+/// hydrostatic density profile and drives spurious currents in still water (1.2 % of sqrt(gH)).
 struct DensityDiffusion {
   double coefficient = 0.0;
   double eta2 = 0.0;
+  Vec3 hydrostatic = Vec3::Zero();  ///< rho0 g / c0^2, kg/m4
 };
 
 template <class Kernel, size_t NS>
@@ -69,7 +73,7 @@ void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t b
         const Vec3 vji = s.v[j] - vi;
         drho -= s.m[j] * vji.dot(g);
         const double vol = s.m[j] / s.rho[j];
-        diffuse += (s.rho[j] - rhoi) * (-d.dot(g)) / (r2 + diffusion.eta2) * vol;
+        diffuse += (s.rho[j] - rhoi + diffusion.hydrostatic.dot(d)) * (-d.dot(g)) / (r2 + diffusion.eta2) * vol;
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) e[a][b] += vol * vji[b] * g[a];
         div += vol * vji.dot(g);
@@ -181,6 +185,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
   const double two_mu = mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0;
   const double eta2 = mp.eta2;
   const double av_alpha_c = mp.av.alpha * mp.sound_speed, av_beta = mp.av.beta, av_h = mp.av.h;
+  const double hyd0 = diffusion.hydrostatic[0], hyd1 = diffusion.hydrostatic[1], hyd2 = diffusion.hydrostatic[2];
   const CellGrid& wg = *t.wrap_grid;
   const double period = wg.period();
   const int pa = wg.periodic_axis();
@@ -251,7 +256,9 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
           }
           const double inv_r2e = 1.0 / (r2 + eta2);
           drho += mj * vg;  // -= m_j v_ji . g
-          diffuse -= (rhoj - rhoi) * dg * inv_r2e * (mj * inv_rhoj);
+          double drho_hydro = hyd0 * dd[0] + hyd1 * dd[1];
+          if constexpr (D == 3) drho_hydro += hyd2 * dd[2];
+          diffuse -= (rhoj - rhoi + drho_hydro) * dg * inv_r2e * (mj * inv_rhoj);
           // Eq. (10): Pi_ij = (-alpha c phi + beta phi^2) / rho_mean where x_ij . v_ij < 0.
           const double phi = av_h * xv * inv_r2e;
           const double pi_ij = xv < 0.0 ? (-av_alpha_c * phi + av_beta * phi * phi) / (0.5 * (rhoi + rhoj)) : 0.0;
