@@ -33,36 +33,53 @@ struct GhostUpdateParameters {
   Real min_weight = 0.05;
 };
 
+/// Shepard interpolation of the fluid at a point, Eqs. (13)-(15): the weight sum
+/// sum_j (m_j/rho_j) W and the normalised pressure, density and velocity (zero where weight is 0).
+struct ShepardSample {
+  double weight = 0.0, p = 0.0, rho = 0.0;
+  Vec3 v = Vec3::Zero();
+};
+
+template <class Kernel>
+ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphSource& fluid, const CellGrid& wrap_grid) {
+  ShepardSample s;
+  if (fluid.empty()) return s;
+  const double support2 = kernel.support() * kernel.support();
+  const bool periodic = wrap_grid.periodic_axis() >= 0;
+  const std::uint32_t* order = fluid.grid->order().data();
+  // Row ranges of the fluid grid: a point with no fluid in its stencil (most of a mold's
+  // ghosts, most of the time) costs the cell starts only.
+  fluid.grid->for_each_stencil_range(point, [&](std::uint32_t b, std::uint32_t e) {
+    for (std::uint32_t k = b; k < e; ++k) {
+      const std::uint32_t j = order[k];
+      Vec3 d = point - fluid.x[j];
+      if (periodic) wrap_grid.wrap_displacement(d);
+      const double r2 = d.squaredNorm();
+      if (r2 >= support2) continue;
+      const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
+      s.weight += w;
+      s.p += fluid.p[j] * w;
+      s.rho += fluid.rho[j] * w;
+      s.v += fluid.v[j] * w;
+    }
+  });
+  if (s.weight > 0) {
+    s.p /= s.weight;
+    s.rho /= s.weight;
+    s.v /= s.weight;
+  }
+  return s;
+}
+
 /// Shepard values at the detecting points of ghosts [begin, end) from `fluid`.
 template <class Kernel>
 void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t end, const SphSource& fluid,
                    const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp) {
-  const double support2 = kernel.support() * kernel.support();
-  const bool periodic = wrap_grid.periodic_axis() >= 0;
 #pragma omp parallel for schedule(static) if (end - begin > 1024)
   for (size_t a = begin; a < end; ++a) {
     const Vec3 xa = g.detecting_point[a];
-    double wsum = 0.0, psum = 0.0, rsum = 0.0;
-    Vec3 vsum = Vec3::Zero();
-    // Row ranges of the fluid grid: a ghost with no fluid in its stencil (most of a mold's
-    // ghosts, most of the time) costs the cell starts only.
-    if (!fluid.empty()) {
-      const std::uint32_t* order = fluid.grid->order().data();
-      fluid.grid->for_each_stencil_range(xa, [&](std::uint32_t b, std::uint32_t e) {
-        for (std::uint32_t k = b; k < e; ++k) {
-          const std::uint32_t j = order[k];
-          Vec3 d = xa - fluid.x[j];
-          if (periodic) wrap_grid.wrap_displacement(d);
-          const double r2 = d.squaredNorm();
-          if (r2 >= support2) continue;
-          const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
-          wsum += w;
-          psum += fluid.p[j] * w;
-          rsum += fluid.rho[j] * w;
-          vsum += fluid.v[j] * w;
-        }
-      });
-    }
+    const ShepardSample sample = shepard_sample(kernel, xa, fluid, wrap_grid);
+    const double wsum = sample.weight;
     if (wsum < gp.min_weight) {
       g.active[a] = 0;
       g.rho[a] = eos.rho0;
@@ -72,9 +89,9 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
       continue;
     }
     g.active[a] = 1;
-    const double p_detect = psum / wsum;
-    const double rho_detect = rsum / wsum;
-    g.v[a] = mirror_ghost_velocity(vsum / wsum, g.normal[a], gp.wall);
+    const double p_detect = sample.p;
+    const double rho_detect = sample.rho;
+    g.v[a] = mirror_ghost_velocity(sample.v, g.normal[a], gp.wall);
     if (gp.pressure == GhostPressure::Hydrostatic) {
       g.p[a] = p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa);
       g.rho[a] = g.p[a] > -eos.p0 ? eos.density(g.p[a]) : eos.rho0;

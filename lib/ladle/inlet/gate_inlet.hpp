@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ladle/io/case_config.hpp"
+#include "ladle/boundary/ghost_update.hpp"
 #include "ladle/neighbors/sph_source.hpp"
 #include "ladle/particles/particle_store.hpp"
 #include "ladle/physics/eos_tait.hpp"
@@ -57,24 +58,12 @@ template <class Kernel>
 void update_inlet_pressure(const Kernel& kernel, const std::vector<GateInlet>& gates, const int* gate_of,
                            const Vec3* x, size_t n, const SphSource& fluid, const CellGrid& wrap_grid,
                            const TaitEos& eos, const Vec3& gravity, Real volume, Real* rho, Real* p, Real* m) {
-  const double support2 = kernel.support() * kernel.support();
   for (size_t k = 0; k < n; ++k) {
     const GateInlet& gate = gates[size_t(gate_of[k])];
     const Vec3 plane = gate.front_layer.front() + 0.5 * gate.dx * gate.normal;
     const Vec3 image = x[k] + 2.0 * (plane - x[k]).dot(gate.normal) * gate.normal;
-    double wsum = 0.0, psum = 0.0, rsum = 0.0;
-    if (!fluid.empty())
-      fluid.grid->for_each_candidate(image, [&](std::uint32_t j) {
-        Vec3 d = image - fluid.x[j];
-        wrap_grid.wrap_displacement(d);
-        const double r2 = d.squaredNorm();
-        if (r2 >= support2) return;
-        const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
-        wsum += w;
-        psum += w * fluid.p[j];
-        rsum += w * fluid.rho[j];
-      });
-    p[k] = wsum > 0.05 ? std::max(0.0, psum / wsum + rsum / wsum * gravity.dot(x[k] - image)) : 0.0;
+    const ShepardSample sample = shepard_sample(kernel, image, fluid, wrap_grid);
+    p[k] = sample.weight > 0.05 ? std::max(0.0, sample.p + sample.rho * gravity.dot(x[k] - image)) : 0.0;
     rho[k] = eos.density(p[k]);
     m[k] = rho[k] * volume;
   }
