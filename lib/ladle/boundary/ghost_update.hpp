@@ -6,7 +6,7 @@
 /// then the velocity is mirrored about the wall: v_A = v_t - v_n (free slip) or
 /// v_A = -v_t - v_n (no slip; the paper's text prints the free-slip formula for both).
 /// With GhostPressure::Hydrostatic the ghost adds the hydrostatic head between A' and A,
-/// p_A = p_A' + rho_A' g . (x_A - x_A'), and takes the matching density from Eq. (11).
+/// p_A = max(0, p_A' + rho_A' g . (x_A - x_A')), and takes the matching density from Eq. (11).
 #include <algorithm>
 #include <cmath>
 
@@ -93,8 +93,10 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
     const double rho_detect = sample.rho;
     g.v[a] = mirror_ghost_velocity(sample.v, g.normal[a], gp.wall);
     if (gp.pressure == GhostPressure::Hydrostatic) {
-      g.p[a] = p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa);
-      g.rho[a] = g.p[a] > -eos.p0 ? eos.density(g.p[a]) : eos.rho0;
+      // A wall pushes and never pulls: a tensile pressure copied into the ghosts would draw
+      // fluid into the mold (the high-speed fill's jet then crushed particles against the bar).
+      g.p[a] = std::max(0.0, p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa));
+      g.rho[a] = eos.density(g.p[a]);
     } else {
       g.p[a] = p_detect;
       g.rho[a] = rho_detect;

@@ -28,7 +28,7 @@ struct SolverSettings {
   Real periodic_lo = 0.0, periodic_hi = 0.0;  ///< m, along periodic_axis
   Real start_time = 0.0;
   Real end_time = 1.0;
-  Real max_density_deviation = 0.1;
+  Real max_density_deviation = 0.3;
   Real min_time_step = 1e-9;
   std::vector<Gate> gates;  ///< in 3D coordinates, as in the case
 
