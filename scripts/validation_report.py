@@ -47,12 +47,17 @@ def main():
     figs = os.path.join(docs, "validation")
     os.makedirs(figs, exist_ok=True)
     v = json.load(open(os.path.join(out, "validation.json")))
+    quick = bool(v.pop("quick", False))
     md = ["# Validation", "",
           "Written by `scripts/validate` from `ladle-validate` (tests/validation/scenarios.cpp); the same",
           "scenarios run at coarser resolution as GoogleTests in `scripts/test`. Reference data are the",
           "experiments in `../shared/refdata/` (see its README for provenance) and analytic solutions.",
           "Cubic spline kernel, h = 1.3 dx, Morris laminar viscosity, density diffusion delta = 0.1,",
           "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.", ""]
+    if quick:
+        md += ["**These figures come from `scripts/validate --quick`, the CI resolutions** (the dx column",
+               "says which); the full-resolution run (`scripts/validate`) takes about an hour on this",
+               "2-core machine and has not been recorded here yet.", ""]
 
     md += ["## 1. Still water in a tank", "",
            "Target: time-averaged pressure within 2 % of rho g (H - z) in every depth bin below the top 3 dx;",
@@ -147,7 +152,12 @@ def main():
         plt.plot(ts, ps, "-", lw=1, label=f"SPH {wall}")
     plt.xlim(2.0, 3.0); plt.xlabel("t sqrt(g/H)"); plt.ylabel("p / (rho g H)"); plt.legend(fontsize=7)
     plt.tight_layout(); plt.savefig(os.path.join(figs, "lobovsky.png"), dpi=110); plt.close()
-    md += ["", "![Lobovsky](validation/lobovsky.png)", ""]
+    md += ["", "![Lobovsky](validation/lobovsky.png)", "",
+           "The time of the first impact agrees with the experiment within 0.02 t sqrt(g/H). Its",
+           "amplitude does not: weakly compressible SPH puts an acoustic spike on a wall hit, and a",
+           "point sample h inside the wall at dx = H/30 catches it (the experiment's sensor averages",
+           "over 4.5 mm and its curves are percentiles over repeats). A pressure averaged over the",
+           "sensor's area and finer dx are the next steps; the figure here is a fail.", ""]
 
     md += ["## Cost", "", "| run | steps | wall time |", "|---|---|---|"]
     for k in sorted(v):

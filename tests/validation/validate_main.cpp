@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
                              {"leaks", p.leaks}, {"steps", p.steps}, {"wall_seconds", p.wall_seconds}};
     write_curves(out / ("poiseuille_" + mn + ".csv"), "y_m,u_sim,y_m,u_exact", {&p.profile, &p.exact});
   }
+  j["quick"] = quick;
   std::ofstream(out / "validation.json") << j.dump(2) << "\n";
   return 0;
 }
