@@ -46,11 +46,31 @@ struct DensityDiffusion {
   Vec3 hydrostatic = Vec3::Zero();  ///< rho0 g / c0^2, kg/m4
 };
 
+/// Calls f(s, j, d, r2, g) for every real neighbour j (0 < r < support) of the point xi in
+/// each source: d = x_i - x_j (minimum image), r2 = |d|^2, g = grad_i W_ij. Inactive source
+/// particles (dry ghosts) are skipped. Shared by the two-pass (strain-rate) loops below.
+template <class Kernel, size_t NS, class F>
+inline void for_each_neighbour(const Kernel& kernel, const CellGrid& wrap_grid, const Vec3& xi,
+                               const std::array<SphSource, NS>& sources, F&& f) {
+  const double support2 = kernel.support() * kernel.support();
+  for (const SphSource& s : sources) {
+    if (s.empty()) continue;
+    s.grid->for_each_candidate(xi, [&](std::uint32_t j) {
+      if (s.active && !s.active[j]) return;
+      Vec3 d = xi - s.x[j];
+      wrap_grid.wrap_displacement(d);
+      const double r2 = d.squaredNorm();
+      if (r2 >= support2 || r2 == 0.0) return;
+      const Vec3 g = kernel.grad_factor(std::sqrt(r2)) * d;
+      f(s, j, d, r2, g);
+    });
+  }
+}
+
 template <class Kernel, size_t NS>
 void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
                              const std::array<SphSource, NS>& sources, Real* drho_out,
                              std::array<Real, 6>* strain_out, DensityDiffusion diffusion = {}) {
-  const double support2 = kernel.support() * kernel.support();
 #pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t i = begin; i < end; ++i) {
     if (t.active && !t.active[i]) continue;
@@ -60,16 +80,8 @@ void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t b
     double drho = 0.0, diffuse = 0.0;
     double e[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     double div = 0.0;
-    for (const SphSource& s : sources) {
-      if (s.empty()) continue;
-      s.grid->for_each_candidate(xi, [&](std::uint32_t j) {
-        if (s.active && !s.active[j]) return;
-        Vec3 d = xi - s.x[j];
-        t.wrap_grid->wrap_displacement(d);
-        const double r2 = d.squaredNorm();
-        if (r2 >= support2 || r2 == 0.0) return;
-        const double r = std::sqrt(r2);
-        const Vec3 g = kernel.grad_factor(r) * d;  // grad_i W_ij
+    for_each_neighbour(kernel, *t.wrap_grid, xi, sources,
+                       [&](const SphSource& s, std::uint32_t j, const Vec3& d, double r2, const Vec3& g) {
         const Vec3 vji = s.v[j] - vi;
         drho -= s.m[j] * vji.dot(g);
         const double vol = s.m[j] / s.rho[j];
@@ -78,7 +90,6 @@ void density_rate_and_strain(const Kernel& kernel, const SphTargets& t, size_t b
           for (int b = 0; b < 3; ++b) e[a][b] += vol * vji[b] * g[a];
         div += vol * vji.dot(g);
       });
-    }
     if (drho_out) drho_out[i] = drho + diffusion.coefficient * diffuse;
     if (strain_out) {
       auto& out = strain_out[i];
@@ -106,7 +117,6 @@ template <class Kernel, size_t NS>
 void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Real, 6>* target_strain, size_t begin,
                   size_t end, const std::array<SphSource, NS>& sources, const CellGrid* wall_grid,
                   const Vec3* wall_x, const MomentumParameters& mp, Vec3* a_out) {
-  const double support2 = kernel.support() * kernel.support();
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
 #pragma omp parallel for schedule(static) if (end - begin > 4096)
   for (size_t i = begin; i < end; ++i) {
@@ -117,16 +127,8 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
     static constexpr std::array<Real, 6> kNoStrain{};
     const auto& ei = target_strain ? target_strain[i] : kNoStrain;
     Vec3 acc = mp.gravity;
-    for (const SphSource& s : sources) {
-      if (s.empty()) continue;
-      s.grid->for_each_candidate(xi, [&](std::uint32_t j) {
-        if (s.active && !s.active[j]) return;
-        Vec3 d = xi - s.x[j];
-        t.wrap_grid->wrap_displacement(d);
-        const double r2 = d.squaredNorm();
-        if (r2 >= support2 || r2 == 0.0) return;
-        const double r = std::sqrt(r2);
-        const Vec3 g = kernel.grad_factor(r) * d;
+    for_each_neighbour(kernel, *t.wrap_grid, xi, sources,
+                       [&](const SphSource& s, std::uint32_t j, const Vec3& d, double r2, const Vec3& g) {
         const double rhoj = s.rho[j];
         const Vec3 vij = vi - s.v[j];
         const double xv = d.dot(vij);
@@ -152,7 +154,6 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
           }
         }
       });
-    }
     if (wall_grid && !wall_grid->order().empty()) {
       wall_grid->for_each_candidate(xi, [&](std::uint32_t w) {
         Vec3 d = xi - wall_x[w];
