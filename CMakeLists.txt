@@ -34,7 +34,10 @@ if(LADLE_WERROR)
   target_compile_options(ladle_options INTERFACE -Werror)
 endif()
 if(LADLE_SANITIZE)
-  target_compile_options(ladle_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports -Wmaybe-uninitialized false positives inside std::regex and std::function
+  # once the sanitizers change its inlining; the Release build keeps the warning.
+  target_compile_options(ladle_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(ladle_options INTERFACE -fsanitize=address,undefined)
 endif()
 
