@@ -141,6 +141,8 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
       }
       if (sim.time() >= t_end - eps) {
         result.stop_reason = "end time";
+        // The end time need not lie on the output grid: its state is always written.
+        if (pvd.empty() || pvd.back().first < sim.time() - eps) write_snapshot();
         break;
       }
       if (cavity_volume > 0 && sim.fluid_volume() >= config.stop_fill_fraction * cavity_volume) {
