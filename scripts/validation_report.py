@@ -53,7 +53,9 @@ def main():
           "scenarios run at coarser resolution as GoogleTests in `scripts/test`. Reference data are the",
           "experiments in `../shared/refdata/` (see its README for provenance) and analytic solutions.",
           "Cubic spline kernel, h = 1.3 dx, Morris laminar viscosity, density diffusion delta = 0.1,",
-          "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.", ""]
+          "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.",
+          "The same tanks as case files through the CAD pipeline (ladle-mesh, ladle-solve) are in",
+          "`data/cases/validation/` (still water 2D/3D, dam break 2D/3D).", ""]
     if quick:
         md += ["**These figures come from `scripts/validate --quick`, the CI resolutions** (the dx column",
                "says which); the full-resolution run (`scripts/validate`) takes about an hour on this",

@@ -9,6 +9,9 @@ seed_mold.stl  the seed paper's water-analog mold as reconstructed in
 casting_3d.stl a flat plate casting 120 x 80 x 20 mm fed at its side, low down, by a runner
                x[-30,0] y[30,50] z[0,10], with a vertical sprue x[-30,-14] y[32,48] rising to
                z = 100 (the pour gate is the sprue's top).
+still_water_tank.stl  the still-water validation tank, x[0,100] y[0,120] z[0,40].
+dam_break_tank.stl    the Martin & Moyce (1952) dam-break tank for a = 57.15 mm: 6a long,
+               2.5a high, a deep (x[0,342.9] y[0,142.875] z[0,57.15]).
 
 Both are unions (minus holes) of axis-aligned boxes, triangulated on the one grid made of every
 box's bounds: every boundary face of a grid cell becomes two triangles, so coplanar faces share
@@ -92,7 +95,12 @@ def main():
         add=[((0, 0, 0), (120, 80, 20)), ((-30, 30, 0), (0, 50, 10)), ((-30, 32, 0), (-14, 48, 100))],
         subtract=[])
     write_ascii_stl(os.path.join(here, "casting_3d.stl"), "casting_3d", casting)
-    print(f"seed_mold.stl: {len(seed)} triangles; casting_3d.stl: {len(casting)} triangles")
+    tank = boxes_surface(add=[((0, 0, 0), (100, 120, 40))], subtract=[])
+    write_ascii_stl(os.path.join(here, "still_water_tank.stl"), "still_water_tank", tank)
+    dam = boxes_surface(add=[((0, 0, 0), (342.9, 142.875, 57.15))], subtract=[])
+    write_ascii_stl(os.path.join(here, "dam_break_tank.stl"), "dam_break_tank", dam)
+    print(f"seed_mold.stl: {len(seed)} triangles; casting_3d.stl: {len(casting)} triangles; "
+          f"tanks: {len(tank)}, {len(dam)} triangles")
 
 
 if __name__ == "__main__":
