@@ -79,7 +79,7 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
     double height = 0.0;
     if (cavity) height = cavity->spacing * std::max({cavity->cells[0], cavity->cells[1], cavity->cells[2]});
     const double fall = std::sqrt(2.0 * config.gravity.norm() * height);
-    const double expected = std::max(vmax, fall) + (vmax > 0 ? 0.0 : 0.0);
+    const double expected = std::max(vmax, fall);
     if (config.sound_speed < 10.0 * expected && !options.quiet)
       std::fprintf(stderr,
                    "ladle-solve: warning: sound speed %.3g m/s is below ten times the expected top speed %.3g m/s "
@@ -206,8 +206,8 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
   const auto& pt = sim.phase_times();
   j["phase_seconds"] = {{"predict", pt.predict}, {"sort", pt.sort},         {"ghosts", pt.ghosts},
                         {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet}};
-  double particle_steps = 0;  // approximate: fluid count at the end times steps is an upper bound
-  particle_steps = double(result.steps) * double(sim.fluid().size() + sim.ghosts().size());
+  // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
+  const double particle_steps = double(result.steps) * double(sim.fluid().size() + sim.ghosts().size());
   j["particle_steps_per_second_upper"] = result.wall_seconds > 0 ? particle_steps / result.wall_seconds : 0.0;
   write_text_atomically(run_dir / "run_summary.json", j.dump(2) + "\n");
   return result;

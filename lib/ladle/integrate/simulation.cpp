@@ -148,14 +148,14 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
   }
   const bool need_strain = s.viscosity > 0 && s.viscosity_model == ViscosityModel::StrainRate;
   fluid_.with_strain = need_strain;  // the strain rate is stored only where the model reads it
-  std::vector<std::pair<Vec3, Real>> blocks;  // fluid: position, depth below its block's top
+  std::vector<Vec3> blocks;  // initial fluid positions
   for (size_t i = 0; i < mesh.points.size(); ++i) {
     const Vec3 x = mesh.points[i];
     impl_->lo = impl_->lo.cwiseMin(x);
     impl_->hi = impl_->hi.cwiseMax(x);
     if (static_cast<ParticleKind>(int(kind[i])) != ParticleKind::Fluid && outside_period(x, vec3(normal, i))) continue;
     switch (static_cast<ParticleKind>(int(kind[i]))) {
-      case ParticleKind::Fluid: blocks.emplace_back(x, 0.0); break;
+      case ParticleKind::Fluid: blocks.push_back(x); break;
       case ParticleKind::Wall:
         walls_.x.push_back(x);
         walls_.normal.push_back(vec3(normal, i));
@@ -189,15 +189,14 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
   // body along gravity (blocks are boxes, so the top row lies dx/2 under the block's top).
   const Vec3 gdir = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
   double top = -1e300;
-  for (auto& [x, depth] : blocks) top = std::max(top, -x.dot(gdir));
-  for (auto& [x, depth] : blocks) {
+  for (const Vec3& x : blocks) top = std::max(top, -x.dot(gdir));
+  for (const Vec3& x : blocks) {
     const double depth_below = top - (-x.dot(gdir)) + 0.5 * s.dx;
     const double p = s.rho0 * s.gravity.norm() * depth_below;
     const double rho = impl_->eos.density(p);
     size_t i = fluid_.push(x, Vec3::Zero(), rho, rho * volume, next_id_++);
     fluid_.p[i] = p;
   }
-  (void)measure;
   fluid_.shrink_to_fit();
 
   const Real margin = 2.0 * s.h + 2.0 * s.dx;

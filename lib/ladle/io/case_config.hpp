@@ -152,12 +152,10 @@ struct CaseConfig {
   Real h() const { return h_ratio * dx; }
   /// Gravity in run coordinates (projected onto the slice plane in 2D).
   Vec3 run_gravity() const { return to_run(gravity, true); }
-  /// 3D point or direction -> run coordinates.
-  Vec3 to_run(const Vec3& p, bool direction = false) const {
-    if (dimension == 3 || !slice) return p;
-    Vec3 q = slice->project(p);
-    (void)direction;
-    return q;
+  /// 3D point or direction -> run coordinates. The slice planes are axis-aligned, so points and
+  /// directions project alike; callers say `true` for a direction for the reader's sake.
+  Vec3 to_run(const Vec3& p, bool /*direction*/ = false) const {
+    return (dimension == 3 || !slice) ? p : slice->project(p);
   }
   std::filesystem::path mesh_dir() const { return output_dir / "mesh"; }
   std::filesystem::path run_dir() const { return output_dir / "run"; }
