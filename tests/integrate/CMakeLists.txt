@@ -1,1 +1,1 @@
-ladle_test(integrate SOURCES test_threads.cpp LIBS ladle_validation)
+ladle_test(integrate SOURCES test_threads.cpp test_checkpoint.cpp LIBS ladle_validation ladle_geometry)

@@ -7,3 +7,10 @@ if(TARGET ladle-mesh AND TARGET ladle-solve AND TARGET ladle-post)
                    $<TARGET_FILE:ladle-solve> $<TARGET_FILE:ladle-post> ${CMAKE_SOURCE_DIR}/tests/data/bad)
   set_tests_properties(bad_inputs PROPERTIES LABELS tools TIMEOUT 120)
 endif()
+# resume_after_kill: a fill killed with SIGKILL and resumed repeats the uninterrupted run bit for bit.
+if(TARGET ladle-mesh AND TARGET ladle-solve)
+  add_test(NAME resume_after_kill
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.py $<TARGET_FILE:ladle-mesh>
+                   $<TARGET_FILE:ladle-solve> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(resume_after_kill PROPERTIES LABELS tools TIMEOUT 300)
+endif()

@@ -4,8 +4,9 @@
 //   ladle-mesh  data/cases/seed-high-speed.toml
 //   ladle-solve data/cases/seed-high-speed.toml            # snapshots, log.csv in <output>/run
 //   ladle-solve data/cases/seed-high-speed.toml --threads 2 --quiet
+//   ladle-solve data/cases/seed-high-speed.toml --resume   # after a crash, Ctrl-C or power cut
 //
-// Ctrl-C stops cleanly after writing a final snapshot. Exit codes: 0 done, 2 bad input,
+// Ctrl-C stops cleanly after writing a checkpoint and a final snapshot. Exit codes: 0 done, 2 bad input,
 // 3 numerical instability (a diagnostic snapshot is written), 1 anything else.
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -25,12 +26,14 @@ int main(int argc, char** argv) {
   CLI::App app{"ladle-solve: weakly compressible SPH fill with the composite wall (Cao, Zhou, Jiang)"};
   std::string case_file;
   bool quiet = false;
+  bool resume = false;
   int threads = 0;
   double end_time = 0.0;
   app.add_option("case", case_file, "case file (TOML)")->required();
   app.add_flag("-q,--quiet", quiet, "no progress output");
   app.add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
   app.add_option("--end-time", end_time, "override the case's end time, seconds");
+  app.add_flag("--resume", resume, "continue from the newest usable checkpoint in the run folder");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
     ladle::RunOptions options;
     options.quiet = quiet;
     options.stop = &g_stop;
+    options.resume = resume;
     ladle::RunResult r = ladle::run_case(config, options);
     std::printf("ladle-solve: %s at t = %.4g s after %lld steps in %.1f s; %lld particles leaked; output in %s\n",
                 r.stop_reason.c_str(), r.time, r.steps, r.wall_seconds, r.leaked, config.run_dir().c_str());

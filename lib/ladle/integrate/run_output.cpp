@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "ladle/core/progress.hpp"
 #include "ladle/integrate/simulation.hpp"
 #include "ladle/io/point_cloud.hpp"
+#include "ladle/io/state_file.hpp"
 
 namespace ladle {
 namespace {
@@ -35,6 +37,74 @@ double read_cavity_volume(const std::filesystem::path& report_path) {
   }
   return 0.0;
 }
+
+constexpr const char* kCheckpointPrefix = "checkpoint_";
+constexpr const char* kCheckpointSuffix = ".state";
+
+std::string checkpoint_name(long long step) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%012lld%s", kCheckpointPrefix, step, kCheckpointSuffix);
+  return buf;
+}
+
+/// The run folder's checkpoints, newest (highest step) first.
+std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& run_dir) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(run_dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(kCheckpointPrefix, 0) == 0 && n.size() > std::string(kCheckpointSuffix).size() &&
+        n.compare(n.size() - std::string(kCheckpointSuffix).size(), std::string::npos, kCheckpointSuffix) == 0)
+      found.push_back(e.path());
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.filename() > b.filename(); });
+  return found;
+}
+
+/// What a checkpoint must agree on with the case that resumes it: every setting except the
+/// end time, the thread count, the checkpoint intervals and where the files lie.
+std::uint64_t case_fingerprint(CaseConfig c) {
+  c.end_time = c.start_time + 1.0;
+  c.threads = 0;
+  c.checkpoint_wall_interval = c.checkpoint_time_interval = 0.0;
+  c.output_dir.clear();
+  c.mold_file.clear();
+  c.case_file.clear();
+  const std::string text = resolved_case_toml(c);
+  return fnv1a64(text.data(), text.size());
+}
+
+/// The run loop's own state, saved beside the Simulation's.
+struct RunState {
+  int snapshot_index = 0;
+  double next_output = 0.0;
+  double next_checkpoint_time = 0.0;
+  std::vector<std::pair<double, std::string>> pvd;
+  std::string log;
+
+  void write(StateWriter& out) const {
+    out.put(snapshot_index);
+    out.put(next_output);
+    out.put(next_checkpoint_time);
+    out.put<std::uint64_t>(pvd.size());
+    for (const auto& [t, name] : pvd) {
+      out.put(t);
+      out.put_string(name);
+    }
+    out.put_string(log);
+  }
+  void read(StateReader& in) {
+    snapshot_index = in.get<int>();
+    next_output = in.get<double>();
+    next_checkpoint_time = in.get<double>();
+    pvd.resize(in.get<std::uint64_t>());
+    for (auto& [t, name] : pvd) {
+      t = in.get<double>();
+      name = in.get_string();
+    }
+    log = in.get_string();
+  }
+};
 
 }  // namespace
 
@@ -87,12 +157,76 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
                    config.sound_speed, expected);
   }
 
+  // Temporaries of a run that was killed while writing (the atomic writes' <name>.tmp.<pid>).
+  {
+    std::error_code ec;
+    std::vector<std::filesystem::path> stale;
+    for (const auto& e : std::filesystem::directory_iterator(run_dir, ec))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) stale.push_back(e.path());
+    for (const auto& p : stale) std::filesystem::remove(p, ec);
+  }
+  // Restart: the newest checkpoint that reads back whole and belongs to this case and mesh.
+  RunState state;
+  std::filesystem::path resumed_from;
+  const std::uint64_t fingerprint = case_fingerprint(config);
+  const auto existing = list_checkpoints(run_dir);
+  if (options.resume) {
+    if (existing.empty())
+      throw InputError(run_dir.string(), "--resume", "no checkpoint to resume from (none written yet)");
+    std::string first_problem;
+    for (const auto& path : existing) {
+      try {
+        StateReader in = read_state_file(path);
+        if (in.get<std::uint64_t>() != fingerprint)
+          throw StateFileError("written for other case settings (only end_time, threads and [checkpoint] may change)");
+        sim.read_state(in);
+        state.read(in);
+        if (!in.at_end()) throw StateFileError("unexpected bytes after the state");
+        if (!options.quiet)
+          std::fprintf(stderr, "ladle-solve: resuming from %s (t = %.6g s, step %lld)\n", path.filename().c_str(),
+                       sim.time(), (long long)sim.step_count());
+        resumed_from = path;
+        break;
+      } catch (const StateFileError& e) {
+        if (first_problem.empty()) first_problem = path.string() + ": " + e.what();
+        if (&path != &existing.back())
+          std::fprintf(stderr, "ladle-solve: warning: checkpoint %s is unusable (%s); trying the older one\n",
+                       path.filename().c_str(), e.what());
+      }
+    }
+    if (resumed_from.empty()) throw InputError(first_problem + " (no usable checkpoint to resume from)");
+  } else {
+    if (!existing.empty() && !options.quiet)
+      std::fprintf(stderr,
+                   "ladle-solve: warning: %s holds checkpoints of an earlier run; starting over (--resume continues "
+                   "it), this run's first checkpoint replaces them\n",
+                   run_dir.c_str());
+    state.next_output = sim.time();
+    state.next_checkpoint_time = sim.time() + config.checkpoint_time_interval;
+    state.log = "# ladle_format_version " + std::to_string(kFormatVersion) + "\n" +
+                "time_s,step,dt_s,dt_limit,fluid_count,kinetic_energy_J,max_speed_m_s,max_density_deviation,leaked,"
+                "injected_volume,scheduled_volume\n";
+  }
+  std::vector<std::filesystem::path> kept;  // this run's checkpoints, oldest first
+  if (!resumed_from.empty()) kept.push_back(resumed_from);
+  auto write_checkpoint = [&]() {
+    StateWriter out;
+    out.put(fingerprint);
+    sim.write_state(out);
+    state.write(out);
+    const auto path = run_dir / checkpoint_name(sim.step_count());
+    write_state_file(path, out);
+    if (kept.empty() || kept.back() != path) kept.push_back(path);
+    // Keep the newest two of this run; anything else (older ones, an earlier run's) goes.
+    while (kept.size() > 2) kept.erase(kept.begin());
+    for (const auto& old : list_checkpoints(run_dir))
+      if (std::find(kept.begin(), kept.end(), old) == kept.end()) std::filesystem::remove(old);
+  };
+
   write_text_atomically(run_dir / "case.resolved.toml", resolved_case_toml(config));
-  std::vector<std::pair<double, std::string>> pvd;
+  auto& pvd = state.pvd;
   std::ostringstream log;
-  log << "# ladle_format_version " << kFormatVersion << "\n"
-      << "time_s,step,dt_s,dt_limit,fluid_count,kinetic_energy_J,max_speed_m_s,max_density_deviation,leaked,"
-         "injected_volume,scheduled_volume\n";
+  log << state.log;
   auto log_line = [&]() {
     const auto& dg = sim.diagnostics();
     double inj = 0, sched = 0;
@@ -115,7 +249,7 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
         << l.velocity.x() << "," << l.velocity.y() << "," << l.velocity.z() << "\n";
     write_text_atomically(run_dir / "leaks.csv", o.str());
   };
-  int snapshot_index = 0;
+  int& snapshot_index = state.snapshot_index;
   auto write_snapshot = [&]() {
     std::string name = snapshot_name(snapshot_index++);
     write_vtp(run_dir / name, sim.snapshot());
@@ -127,11 +261,18 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
 
   RunResult result;
   const double t_end = config.end_time;
-  double next_output = sim.time();
+  double& next_output = state.next_output;
   Progress progress("ladle-solve", t_end - config.start_time, options.log_interval_s);
-  long long steps_at_last = 0;
-  double wall_at_last = 0.0;
+  long long steps_at_last = sim.step_count();
+  double wall_at_last = 0.0, wall_at_checkpoint = 0.0;
   const double eps = 1e-12;
+  // A checkpoint holds the loop's state before the stop's own snapshot, so a resumed or
+  // extended run (a later --end-time) goes on as if it had never stopped.
+  auto checkpoint_then_snapshot = [&](bool always) {
+    state.log = log.str();
+    write_checkpoint();
+    if (always || pvd.empty() || pvd.back().first < sim.time() - eps) write_snapshot();
+  };
   try {
     for (;;) {
       if (sim.time() >= next_output - eps) {
@@ -142,18 +283,28 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
       if (sim.time() >= t_end - eps) {
         result.stop_reason = "end time";
         // The end time need not lie on the output grid: its state is always written.
-        if (pvd.empty() || pvd.back().first < sim.time() - eps) write_snapshot();
+        checkpoint_then_snapshot(false);
         break;
       }
       if (cavity_volume > 0 && sim.fluid_volume() >= config.stop_fill_fraction * cavity_volume) {
         result.stop_reason = "fill fraction";
-        write_snapshot();
+        checkpoint_then_snapshot(true);
         break;
       }
       if (options.stop && options.stop->load()) {
         result.stop_reason = "interrupted";
-        write_snapshot();
+        checkpoint_then_snapshot(true);
         break;
+      }
+      const bool by_time = config.checkpoint_time_interval > 0 && sim.time() >= state.next_checkpoint_time - eps;
+      const bool by_wall = config.checkpoint_wall_interval > 0 &&
+                           progress.elapsed_s() - wall_at_checkpoint >= config.checkpoint_wall_interval;
+      if (by_time || by_wall) {
+        while (config.checkpoint_time_interval > 0 && state.next_checkpoint_time <= sim.time() + eps)
+          state.next_checkpoint_time += config.checkpoint_time_interval;
+        state.log = log.str();
+        write_checkpoint();
+        wall_at_checkpoint = progress.elapsed_s();
       }
       sim.step(std::min(next_output, t_end) - sim.time());
       if (sim.step_count() % 100 == 0) log_line();

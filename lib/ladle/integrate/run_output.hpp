@@ -3,6 +3,12 @@
 /// ladle-solve as a library call: reads the mesher's output, runs the Simulation to the end
 /// time (or until the cavity is full), and writes snapshots, the .pvd index, log.csv,
 /// leaks.csv, case.resolved.toml and run_summary.json into the case's run folder.
+///
+/// Checkpoints (issue 7): every [checkpoint] wall_interval of wall time and time_interval of
+/// simulated time, on Ctrl-C and at the end, the full restart state goes to
+/// run/checkpoint_<step>.state (written atomically, the last two kept). With `resume` the run
+/// continues from the newest one that reads back whole (a truncated or damaged one is reported
+/// and the older one used) and writes the same snapshots, bit for bit, as a run never stopped.
 #include <atomic>
 #include <filesystem>
 #include <string>
@@ -17,6 +23,7 @@ struct RunOptions {
   bool quiet = false;                         ///< no progress output
   const std::atomic<bool>* stop = nullptr;    ///< set (e.g. by SIGINT) to stop after a final snapshot
   double log_interval_s = 10.0;               ///< plain progress lines when not on a terminal
+  bool resume = false;                        ///< continue from the newest usable checkpoint
 };
 
 struct RunResult {

@@ -310,6 +310,96 @@ size_t Simulation::memory_bytes() const {
   return b;
 }
 
+std::uint64_t Simulation::fixed_particles_fingerprint() const {
+  std::uint64_t h = fnv1a64(ghosts_.x.data(), ghosts_.x.size() * sizeof(Vec3));
+  h = fnv1a64(ghosts_.detecting_point.data(), ghosts_.detecting_point.size() * sizeof(Vec3), h);
+  h = fnv1a64(walls_.x.data(), walls_.x.size() * sizeof(Vec3), h);
+  for (const auto& g : gates_) h = fnv1a64(g.front_layer.data(), g.front_layer.size() * sizeof(Vec3), h);
+  return h;
+}
+
+void Simulation::write_state(StateWriter& out) const {
+  out.put(fixed_particles_fingerprint());
+  out.put<std::uint8_t>(fluid_.with_strain);
+  const FluidParticles& f = fluid_;
+  for (const auto* v : {&f.x, &f.v, &f.v_half, &f.a, &f.a_prev}) out.put_vector(*v);
+  for (const auto* v : {&f.rho, &f.rho_half, &f.drho, &f.drho_prev, &f.p, &f.m}) out.put_vector(*v);
+  out.put_vector(f.strain);
+  out.put_vector(f.id);
+  out.put_vector(ghosts_.strain);  // the only ghost field a step reads before refreshing it
+  out.put_vector(inlet_.x);
+  out.put_vector(inlet_.v);
+  out.put_vector(inlet_.gate);
+  out.put_vector(inlet_.layer);
+  out.put<std::uint64_t>(gates_.size());
+  for (const auto& g : gates_) {
+    out.put(g.travelled);
+    out.put(g.layers_converted);
+    out.put(g.scheduled_volume);
+  }
+  out.put<std::uint64_t>(leaks_.size());
+  for (const auto& l : leaks_) {
+    out.put(l.time);
+    out.put(l.id);
+    out.put(l.position);
+    out.put(l.velocity);
+  }
+  out.put(time_);
+  out.put(dt_);
+  out.put(dt_prev_);
+  out.put(limit_);
+  out.put(steps_);
+  out.put(next_id_);
+  out.put(diag_);
+  out.put(times_);
+}
+
+void Simulation::read_state(StateReader& in) {
+  if (in.get<std::uint64_t>() != fixed_particles_fingerprint())
+    throw StateFileError("its ghosts, walls or gates differ from this mesh (was the mold meshed again?)");
+  if (in.get<std::uint8_t>() != std::uint8_t(fluid_.with_strain))
+    throw StateFileError("it was written with another viscosity model");
+  FluidParticles& f = fluid_;
+  for (auto* v : {&f.x, &f.v, &f.v_half, &f.a, &f.a_prev}) in.get_vector(*v);
+  for (auto* v : {&f.rho, &f.rho_half, &f.drho, &f.drho_prev, &f.p, &f.m}) in.get_vector(*v);
+  in.get_vector(f.strain);
+  in.get_vector(f.id);
+  const size_t n = f.x.size();
+  for (size_t size : {f.v.size(), f.v_half.size(), f.a.size(), f.a_prev.size(), f.rho.size(), f.rho_half.size(),
+                      f.drho.size(), f.drho_prev.size(), f.p.size(), f.m.size(), f.id.size()})
+    if (size != n) throw StateFileError("fluid arrays of unequal length");
+  if (f.with_strain && f.strain.size() != n) throw StateFileError("fluid strain array of the wrong length");
+  std::vector<std::array<Real, 6>> ghost_strain;
+  in.get_vector(ghost_strain);
+  if (ghost_strain.size() != ghosts_.strain.size()) throw StateFileError("ghost count differs from this mesh");
+  ghosts_.strain = std::move(ghost_strain);
+  in.get_vector(inlet_.x);
+  in.get_vector(inlet_.v);
+  in.get_vector(inlet_.gate);
+  in.get_vector(inlet_.layer);
+  if (in.get<std::uint64_t>() != gates_.size()) throw StateFileError("gate count differs from this case");
+  for (auto& g : gates_) {
+    g.travelled = in.get<Real>();
+    g.layers_converted = in.get<std::int64_t>();
+    g.scheduled_volume = in.get<Real>();
+  }
+  leaks_.resize(in.get<std::uint64_t>());
+  for (auto& l : leaks_) {
+    l.time = in.get<Real>();
+    l.id = in.get<std::int64_t>();
+    l.position = in.get<Vec3>();
+    l.velocity = in.get<Vec3>();
+  }
+  time_ = in.get<Real>();
+  dt_ = in.get<Real>();
+  dt_prev_ = in.get<Real>();
+  limit_ = in.get<TimeStepLimit>();
+  steps_ = in.get<std::int64_t>();
+  next_id_ = in.get<std::int64_t>();
+  diag_ = in.get<StepDiagnostics>();
+  times_ = in.get<PhaseTimes>();
+}
+
 Real Simulation::fluid_volume() const {
   Real v = 0;
   for (size_t i = 0; i < fluid_.size(); ++i) v += fluid_.m[i] / settings_.rho0;

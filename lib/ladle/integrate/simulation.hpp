@@ -17,6 +17,7 @@
 #include "ladle/inlet/gate_inlet.hpp"
 #include "ladle/integrate/solver_settings.hpp"
 #include "ladle/io/point_cloud.hpp"
+#include "ladle/io/state_file.hpp"
 #include "ladle/neighbors/cell_grid.hpp"
 #include "ladle/particles/particle_store.hpp"
 
@@ -74,6 +75,16 @@ class Simulation {
   PointCloud snapshot() const;
   /// Total fluid volume at rest density (sum m / rho0).
   Real fluid_volume() const;
+
+  /// Restart state (checkpoints, issue 7): everything that evolves, in its current memory order
+  /// so that a resumed run sums in the same order and repeats the uninterrupted one bit for
+  /// bit: fluid arrays, inlet particles and each gate's progress, leaks, time, step, the last
+  /// time step, the next particle id. Ghosts and walls come from the mesh; read_state checks
+  /// their fingerprint and throws StateFileError when the mesh or the particle layout changed.
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
+  /// FNV-1a of the fixed particles' positions (ghosts, walls) and the gates' front layers.
+  std::uint64_t fixed_particles_fingerprint() const;
 
   /// Per-phase wall time, seconds, accumulated over all steps.
   struct PhaseTimes {

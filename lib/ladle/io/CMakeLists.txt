@@ -1,1 +1,1 @@
-target_sources(ladle_core PRIVATE case_config.cpp point_cloud.cpp)
+target_sources(ladle_core PRIVATE case_config.cpp point_cloud.cpp state_file.cpp)

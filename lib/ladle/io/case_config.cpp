@@ -361,6 +361,13 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   c.min_time_step = so.quantity("min_time_step", Quantity::Time, 1e-9);
   so.finish();
 
+  Section ck(sub("checkpoint"), "checkpoint", name, L);
+  c.checkpoint_wall_interval = ck.quantity("wall_interval", Quantity::Time, 600.0);
+  if (!(c.checkpoint_wall_interval >= 0)) ck.fail("wall_interval", "must not be negative (0 turns it off)");
+  c.checkpoint_time_interval = ck.quantity("time_interval", Quantity::Time, 0.0);
+  if (!(c.checkpoint_time_interval >= 0)) ck.fail("time_interval", "must not be negative (0 turns it off)");
+  ck.finish();
+
   Section po(sub("post"), "post", name, L);
   c.critical_gate_velocity = po.quantity("critical_gate_velocity", Quantity::Velocity, 0.5);
   po.finish();
@@ -419,7 +426,7 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
     c.fluid_blocks.push_back(b);
   });
 
-  static const std::set<std::string> known = {"case", "mold", "particles", "fluid", "wall", "solver", "post",
+  static const std::set<std::string> known = {"case", "mold", "particles", "fluid", "wall", "solver", "checkpoint", "post",
                                               "gate", "vent", "fluid_block"};
   for (const auto& [k, v] : root) {
     if (!known.count(std::string(k.str()))) {
@@ -473,6 +480,8 @@ std::string resolved_case_toml(const CaseConfig& c) {
     << "\ndensity_diffusion = " << fmt(c.density_diffusion) << "\nstop_fill_fraction = " << fmt(c.stop_fill_fraction) << "\nperiodic = \""
     << (c.periodic_axis < 0 ? "none" : axes[c.periodic_axis]) << "\"\nthreads = " << c.threads
     << "\nmax_density_deviation = " << fmt(c.max_density_deviation) << "\nmin_time_step = " << fmt(c.min_time_step)
+    << "\n\n[checkpoint]\nwall_interval = " << fmt(c.checkpoint_wall_interval)
+    << "\ntime_interval = " << fmt(c.checkpoint_time_interval)
     << "\n\n[post]\ncritical_gate_velocity = " << fmt(c.critical_gate_velocity) << "\n";
   for (const auto& g : c.gates) {
     o << "\n[[gate]]\nname = \"" << g.name << "\"\ncentre = " << lvec(g.centre) << "\nnormal = " << vec(g.normal);

@@ -142,6 +142,10 @@ struct CaseConfig {
   Real max_density_deviation = 0.3;  ///< instability guard, fraction of rho0 (impacts spike locally)
   Real min_time_step = 1e-9;         ///< s, instability guard
 
+  // [checkpoint]
+  Real checkpoint_wall_interval = 600.0;  ///< s of wall-clock time between restart states, 0 = never
+  Real checkpoint_time_interval = 0.0;    ///< s of simulated time between restart states, 0 = never
+
   // [post]
   Real critical_gate_velocity = 0.5; ///< m/s (Campbell, aluminium alloys)
 

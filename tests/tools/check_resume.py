@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""A fill killed with SIGKILL at a random moment and resumed writes the same files, bit for bit,
+as one never stopped (issue 7).
+
+  check_resume.py LADLE_MESH LADLE_SOLVE SOURCE_DIR [SEED]
+
+The case is the seed high-speed fill at dx = 2 mm to 0.08 s (inlet active throughout) with a
+checkpoint every 0.01 s of simulated time. A reference run goes to the end; a second run is
+killed (SIGKILL) at a random moment after its first checkpoint, resumed with --resume, killed
+again, resumed again to the end. Compared: every particles_*.vtp, particles.pvd, log.csv and
+leaks.csv. The seed is printed so that a failure can be repeated.
+"""
+import filecmp
+import glob
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def make_case(source_dir, work, name):
+    src = os.path.join(source_dir, "data", "cases", "seed-high-speed.toml")
+    out = []
+    for line in open(src):
+        if line.startswith("output ="):
+            line = f'output = "{os.path.join(work, name)}"\n'
+        elif line.startswith("file ="):
+            line = f'file = "{os.path.join(source_dir, "data", "molds", "seed_mold.stl")}"\n'
+        elif line.startswith("dx ="):
+            line = "dx = 2\n"
+        elif line.startswith("end_time ="):
+            line = "end_time = 0.08\n"
+        out.append(line)
+    out.append("\n[checkpoint]\nwall_interval = 0\ntime_interval = 0.01\n")
+    path = os.path.join(work, name + ".toml")
+    open(path, "w").writelines(out)
+    return path
+
+
+def checkpoints(run_dir):
+    return sorted(glob.glob(os.path.join(run_dir, "checkpoint_*.state")))
+
+
+def killed_run(cmd, run_dir, rng, env):
+    """Starts cmd, waits for a checkpoint newer than those present, kills it with SIGKILL after a
+    random delay. Returns True if it was killed, False if it finished first."""
+    before = set(checkpoints(run_dir))
+    p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    while p.poll() is None and not (set(checkpoints(run_dir)) - before):
+        time.sleep(0.005)
+    time.sleep(rng.uniform(0.0, 0.4))
+    if p.poll() is not None:
+        return False
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    return True
+
+
+def main():
+    mesh, solve, source_dir = sys.argv[1:4]
+    seed = int(sys.argv[4]) if len(sys.argv) > 4 else random.randrange(1 << 30)
+    print(f"check_resume: seed {seed}")
+    rng = random.Random(seed)
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    work = tempfile.mkdtemp(prefix="ladle_resume_")
+    try:
+        ref_case = make_case(source_dir, work, "reference")
+        subprocess.run([mesh, ref_case], env=env, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([solve, ref_case, "--quiet"], env=env, check=True, stdout=subprocess.DEVNULL)
+        case = make_case(source_dir, work, "killed")
+        shutil.copytree(os.path.join(work, "reference", "mesh"), os.path.join(work, "killed", "mesh"))
+        run_dir = os.path.join(work, "killed", "run")
+        os.makedirs(run_dir)
+        kills = 0
+        cmd = [solve, case, "--quiet"]
+        for attempt in range(2):
+            if killed_run(cmd, run_dir, rng, env):
+                kills += 1
+                print(f"check_resume: killed (SIGKILL) with {[os.path.basename(c) for c in checkpoints(run_dir)]}")
+            cmd = [solve, case, "--quiet", "--resume"]
+            if kills == 0:
+                break  # finished before a kill: nothing to resume
+        if kills == 0:
+            print("check_resume: the run finished before it could be killed")
+            return 1
+        # A checkpoint cut short (a kill or a full disk while writing it) must be detected and
+        # the older one used.
+        present = checkpoints(run_dir)
+        truncated = len(present) == 2
+        if truncated:
+            os.truncate(present[-1], os.path.getsize(present[-1]) // 2)
+        p = subprocess.run([solve, case, "--resume"], env=env, capture_output=True, text=True)
+        if p.returncode != 0:
+            print("check_resume: the resumed run failed:", p.stderr)
+            return 1
+        if truncated and "is unusable (truncated" not in p.stderr:
+            print("check_resume: the truncated checkpoint was not reported:", p.stderr)
+            return 1
+        ref_dir = os.path.join(work, "reference", "run")
+        names = sorted(os.path.basename(f) for f in glob.glob(os.path.join(ref_dir, "particles_*.vtp")))
+        names += ["particles.pvd", "log.csv", "leaks.csv"]
+        problems = [n for n in names if not os.path.exists(os.path.join(run_dir, n))
+                    or not filecmp.cmp(os.path.join(ref_dir, n), os.path.join(run_dir, n), shallow=False)]
+        extra = sorted(set(os.path.basename(f) for f in glob.glob(os.path.join(run_dir, "particles_*.vtp"))) -
+                       set(names))
+        leftovers = [f for f in os.listdir(run_dir) if ".tmp." in f]
+        if problems or extra or leftovers:
+            print("check_resume: differ from the reference:", problems, "extra:", extra, "temporaries:", leftovers)
+            return 1
+        print(f"check_resume: {len(names)} files identical after {kills} kill(s) and resume")
+        return 0
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
