@@ -14,6 +14,7 @@ option(LADLE_WERROR "Treat warnings as errors" OFF)
 option(LADLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LADLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LADLE_BUILD_TOOLS "Build ladle-mesh, ladle-solve and ladle-post" ON)
+option(LADLE_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 # Every dependency comes from Debian's packages; nothing is downloaded at configure time.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -39,6 +40,14 @@ if(LADLE_SANITIZE)
   target_compile_options(ladle_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(ladle_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(LADLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LADLE_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(lib)

@@ -223,9 +223,12 @@ TriangleSurface import_mold(const std::filesystem::path& path, Real metres_per_u
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot open the mold file");
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.empty()) throw InputError(file, "", "mold file is empty");
+  return import_mold_bytes(bytes, lower_extension(path), file, metres_per_unit);
+}
 
-  const std::string ext = lower_extension(path);
+TriangleSurface import_mold_bytes(const std::string& bytes, const std::string& ext, const std::string& file,
+                                  Real metres_per_unit) {
+  if (bytes.empty()) throw InputError(file, "", "mold file is empty");
   CornerList corners;
   if (ext == ".stl") {
     // Binary is decided by size alone: real binary files often begin with "solid" too.

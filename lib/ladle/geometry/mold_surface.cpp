@@ -4,7 +4,9 @@
 /// (Polygon_mesh_slicer) and answer 3D point queries (AABB tree, Side_of_triangle_mesh).
 // Boost.Graph inside Polygon_mesh_slicer trips GCC 12's -Wmaybe-uninitialized after inlining
 // (a false positive in a system header that the usual system-header silence does not reach).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -81,6 +83,14 @@ void check_and_repair(TriangleSurface& s, const std::string& file, const MoldUni
   size_t before = s.triangles.size();
   std::erase_if(s.triangles, [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
   size_t collapsed = before - s.triangles.size();
+  if (s.triangles.size() < 4) {
+    // Nothing can enclose a volume (a stray coordinate far away makes the weld tolerance,
+    // relative to the mold's size, swallow the real mold: found by fuzzing).
+    std::string msg = "mold encloses no volume: " + std::to_string(s.triangles.size()) + " of " +
+                      std::to_string(before) + " triangles keep a nonzero area after welding coincident corners";
+    record("degenerate", "refused", msg);
+    throw InputError(file, "", msg);
+  }
 
   // Closed and manifold, decided on the welded soup: every undirected edge in exactly 2 faces.
   std::map<std::pair<int, int>, int> edge_faces, directed_uses;

@@ -35,6 +35,10 @@ struct MoldUnits {
 /// Reads STL (ASCII or binary, whatever the header says) or OBJ, or anything assimp reads,
 /// scales by `metres_per_unit` and welds coincident vertices. InputError names file and place.
 TriangleSurface import_mold(const std::filesystem::path& file, Real metres_per_unit);
+/// The same from the file's bytes; `ext` is the lower-case extension (".stl", ".obj"), `file`
+/// names the input in messages (the fuzz target of tests/fuzz calls this).
+TriangleSurface import_mold_bytes(const std::string& bytes, const std::string& ext, const std::string& file,
+                                  Real metres_per_unit);
 
 /// Checks and repairs, each recorded in `steps` as {"step", "outcome", "detail"}:
 /// closed, manifold, degenerate faces, self-intersections, outward orientation.
