@@ -78,7 +78,9 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
 #pragma omp parallel for schedule(static) if (end - begin > 1024)
   for (size_t a = begin; a < end; ++a) {
     const Vec3 xa = g.detecting_point[a];
-    const ShepardSample sample = shepard_sample(kernel, xa, fluid, wrap_grid);
+    // No fluid near A' (one lookup, most ghosts early in a fill): the same as a zero weight.
+    const ShepardSample sample =
+        fluid.grid->stencil_may_hold_particles(xa) ? shepard_sample(kernel, xa, fluid, wrap_grid) : ShepardSample{};
     const double wsum = sample.weight;
     if (wsum < gp.min_weight) {
       g.active[a] = 0;

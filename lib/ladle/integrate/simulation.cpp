@@ -469,6 +469,7 @@ void Simulation::step(Real dt_cap) {
   im.fluid_grid.build(fluid_.x);
   fluid_.permute(im.fluid_grid.order());
   im.fluid_grid.set_identity_order();  // the permuted particles are in cell order: no second sort
+  im.fluid_grid.mark_stencils_with_particles();  // ghosts far from the fluid skip their sums
   // Inlet particles: positions follow from each gate's travelled distance (section 2.4).
   // As a source they are read in their grid's order.
   place_inlet_particles(gates_, time_, inlet_);

@@ -51,7 +51,21 @@ int CellGrid::cell_of(const Vec3& p) const {
   return cell_index(c[0], c[1], c[2]);
 }
 
+void CellGrid::mark_stencils_with_particles() {
+  const size_t nc = static_cast<size_t>(n_cells());
+  near_particles_.assign(nc, 0);
+  // The stencil is symmetric: the cells whose stencil holds cell c are c's own stencil.
+  for (int k = 0; k < dims_[2]; ++k)
+    for (int j = 0; j < dims_[1]; ++j)
+      for (int i = 0; i < dims_[0]; ++i) {
+        const int c = cell_index(i, j, k);
+        if (start_[static_cast<size_t>(c)] == start_[static_cast<size_t>(c) + 1]) continue;
+        for_each_stencil_cell_around({i, j, k}, [&](int cell) { near_particles_[static_cast<size_t>(cell)] = 1; });
+      }
+}
+
 void CellGrid::build(const std::vector<Vec3>& positions) {
+  near_particles_.clear();
   const size_t n = positions.size();
   const size_t nc = static_cast<size_t>(n_cells());
   cell_of_particle_.resize(n);

@@ -44,7 +44,7 @@ class CellGrid {
   /// Bytes held (capacities of the cell starts, order and scratch).
   size_t memory_bytes() const {
     return (start_.capacity() + order_.capacity() + fill_.capacity()) * sizeof(std::uint32_t) +
-           cell_of_particle_.capacity() * sizeof(int);
+           cell_of_particle_.capacity() * sizeof(int) + near_particles_.capacity();
   }
   double cell_size() const { return cell_size_; }
   int periodic_axis() const { return periodic_axis_; }
@@ -66,10 +66,25 @@ class CellGrid {
     while (x >= lo + period_) x -= period_;
   }
 
+  /// After build(): marks each cell whose stencil holds a particle, so that a query far from
+  /// every particle (most of a mold's ghosts early in a fill) is skipped with one lookup. Costs
+  /// the occupied cells times the stencil, and a clear of the cell flags.
+  void mark_stencils_with_particles();
+  /// Whether the stencil of `p` may hold a particle: exact after mark_stencils_with_particles(),
+  /// always true before it (build() forgets the marks).
+  bool stencil_may_hold_particles(const Vec3& p) const {
+    return near_particles_.empty() || near_particles_[static_cast<size_t>(cell_of(p))] != 0;
+  }
+
   /// Calls f(cell) for each cell in the (2 reach + 1)^d stencil around `p`, in memory order.
   template <class F>
   void for_each_stencil_cell(const Vec3& p, F&& f) const {
-    const auto c = coords_of(p);
+    for_each_stencil_cell_around(coords_of(p), f);
+  }
+
+  /// The same around the cell with coordinates `c`.
+  template <class F>
+  void for_each_stencil_cell_around(const std::array<int, 3>& c, F&& f) const {
     const int r = reach_;
     const int kz0 = dimension_ == 3 ? -r : 0, kz1 = dimension_ == 3 ? r : 0;
     for (int dk = kz0; dk <= kz1; ++dk) {
@@ -137,6 +152,7 @@ class CellGrid {
   std::vector<std::uint32_t> order_;
   std::vector<int> cell_of_particle_;
   std::vector<std::uint32_t> fill_;  ///< scratch of build(), kept to avoid per-step allocation
+  std::vector<std::uint8_t> near_particles_;  ///< per cell: its stencil holds a particle (empty: unknown)
 };
 
 }  // namespace ladle
