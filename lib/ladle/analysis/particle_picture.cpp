@@ -4,62 +4,124 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "ladle/core/error.hpp"
 
 namespace ladle::analysis {
 
-Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, const ParticlePictureOptions& o) {
-  const std::string file = "snapshot";
-  const auto& kind = snapshot.require("kind", 1, file).values;
-  const PointField& field = o.field == ParticleField::Speed ? snapshot.require("velocity", 3, file)
-                                                            : snapshot.require("pressure", 1, file);
-  auto value = [&](size_t i) {
-    if (o.field == ParticleField::Pressure) return field.values[i];
-    const double* v = &field.values[3 * i];
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  };
-  // 3D: the slab around the mid-plane of the mask.
+namespace {
+
+/// One view: the picture plane's axes (a, b) and, in 3D, the depth axis c looked along (the
+/// particles nearest the eye are drawn last, farther ones darker).
+struct View {
+  int a = 0, b = 1, c = 2;
+  bool eye_at_high_c = true;  ///< looking from +c towards -c (top view) or from -c (side view)
+  std::string label;
+};
+
+Raster render_view(const CavityMask& mask, const PointCloud& snapshot, const std::vector<size_t>& fluid,
+                   const std::vector<double>& value, double lo, double hi, const View& v, int max_side) {
   const bool three_d = mask.dimension == 3;
-  const double z_mid = mask.origin.z() + 0.5 * mask.spacing * mask.cells[2];
-  const double dx = 2.0 * mask.spacing;  // the mask is at dx/2
-  auto in_view = [&](size_t i) { return kind[i] == 0 && (!three_d || std::abs(snapshot.points[i].z() - z_mid) < dx); };
-  double lo = o.low, hi = o.high;
-  if (!(hi > lo)) {
-    lo = 1e300;
-    hi = -1e300;
-    for (size_t i = 0; i < snapshot.points.size(); ++i)
-      if (in_view(i)) {
-        lo = std::min(lo, value(i));
-        hi = std::max(hi, value(i));
+  const int na = mask.cells[size_t(v.a)], nb = mask.cells[size_t(v.b)], nc = three_d ? mask.cells[size_t(v.c)] : 1;
+  const double scale = double(max_side) / std::max(na, nb);  // pixels per mask cell
+  const int w = std::max(1, int(na * scale)), h = std::max(1, int(nb * scale));
+  Raster img(w, h, Rgb{255, 255, 255});
+  // The mold grey, the cavity white: in 3D its silhouette along the depth axis.
+  std::vector<std::uint8_t> cavity(size_t(na) * size_t(nb), 0);
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j)
+      for (int k = 0; k < nc && !cavity[size_t(j) * na + i]; ++k) {
+        std::array<int, 3> ijk{};
+        ijk[size_t(v.a)] = i;
+        ijk[size_t(v.b)] = j;
+        ijk[size_t(v.c)] = k;
+        if (mask.inside[size_t(mask.index(ijk[0], ijk[1], ijk[2]))]) cavity[size_t(j) * na + i] = 1;
       }
-    if (!(hi > lo)) { lo = 0; hi = 1; }
-  }
-  const int nx = mask.cells[0], ny = mask.cells[1];
-  const double scale = double(o.max_side) / std::max(nx, ny);  // pixels per mask cell
-  const int w = std::max(1, int(nx * scale)), h = std::max(1, int(ny * scale));
-  const int bar_h = 40;
-  Raster img(w, h + bar_h, Rgb{255, 255, 255});
-  const int k_mid = three_d ? mask.cells[2] / 2 : 0;
   for (int py = 0; py < h; ++py)
     for (int px = 0; px < w; ++px) {
-      const int i = std::min(nx - 1, int(px / scale)), j = std::min(ny - 1, int((h - 1 - py) / scale));
-      if (!mask.inside[size_t(mask.index(i, j, k_mid))]) img.set(px, py, Rgb{150, 150, 150});
+      const int i = std::min(na - 1, int(px / scale)), j = std::min(nb - 1, int((h - 1 - py) / scale));
+      if (!cavity[size_t(j) * na + i]) img.set(px, py, Rgb{150, 150, 150});
     }
-  // A particle is a disc of diameter dx.
-  const int radius = std::max(1, int(std::lround(0.5 * dx / mask.spacing * scale * 0.5)));
-  for (size_t i = 0; i < snapshot.points.size(); ++i) {
-    if (!in_view(i)) continue;
-    const double t = std::clamp((value(i) - lo) / (hi - lo), 0.0, 1.0);
-    const Rgb c = colour_map(t);
-    const int cx = int((snapshot.points[i].x() - mask.origin.x()) / mask.spacing * scale);
-    const int cy = h - 1 - int((snapshot.points[i].y() - mask.origin.y()) / mask.spacing * scale);
+  // Far particles first; depth in [0, 1], 0 nearest the eye.
+  const double c0 = mask.origin[v.c], c_extent = std::max(mask.spacing * nc, 1e-300);
+  auto depth = [&](size_t i) {
+    if (!three_d) return 0.0;
+    const double t = (snapshot.points[i][v.c] - c0) / c_extent;
+    return std::clamp(v.eye_at_high_c ? 1.0 - t : t, 0.0, 1.0);
+  };
+  std::vector<size_t> order(fluid.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (three_d) std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return depth(fluid[x]) > depth(fluid[y]); });
+  // A particle is a disc of diameter dx/2 (the mask is at dx/2): neighbours stay apart.
+  const int radius = std::max(1, int(std::lround(0.5 * scale)));
+  for (size_t k : order) {
+    const size_t i = fluid[k];
+    const double t = std::clamp((value[k] - lo) / (hi - lo), 0.0, 1.0);
+    Rgb c = colour_map(t);
+    if (three_d) {
+      const double shade = 1.0 - 0.45 * depth(i);
+      c = Rgb{std::uint8_t(c.r * shade), std::uint8_t(c.g * shade), std::uint8_t(c.b * shade)};
+    }
+    const int cx = int((snapshot.points[i][v.a] - mask.origin[v.a]) / mask.spacing * scale);
+    const int cy = h - 1 - int((snapshot.points[i][v.b] - mask.origin[v.b]) / mask.spacing * scale);
     for (int dy = -radius; dy <= radius; ++dy)
       for (int dxp = -radius; dxp <= radius; ++dxp)
         if (dxp * dxp + dy * dy <= radius * radius) {
           const int x = cx + dxp, y = cy + dy;
           if (x >= 0 && x < w && y >= 0 && y < h) img.set(x, y, c);
         }
+  }
+  if (!v.label.empty()) img.text(4, 4, v.label, Rgb{0, 0, 0}, 2);
+  return img;
+}
+
+}  // namespace
+
+Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, const ParticlePictureOptions& o) {
+  const std::string file = "snapshot";
+  const auto& kind = snapshot.require("kind", 1, file).values;
+  const PointField& field = o.field == ParticleField::Speed ? snapshot.require("velocity", 3, file)
+                                                            : snapshot.require("pressure", 1, file);
+  std::vector<size_t> fluid;
+  std::vector<double> value;
+  for (size_t i = 0; i < snapshot.points.size(); ++i) {
+    if (kind[i] != 0) continue;
+    fluid.push_back(i);
+    if (o.field == ParticleField::Pressure) {
+      value.push_back(field.values[i]);
+    } else {
+      const double* v = &field.values[3 * i];
+      value.push_back(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    }
+  }
+  double lo = o.low, hi = o.high;
+  if (!(hi > lo)) {
+    lo = value.empty() ? 0.0 : *std::min_element(value.begin(), value.end());
+    hi = value.empty() ? 1.0 : *std::max_element(value.begin(), value.end());
+    if (!(hi > lo)) { lo = 0; hi = 1; }
+  }
+  // 2D: the plane. 3D: the whole fill seen from above (x-y) and from the front (x-z), side by side.
+  std::vector<Raster> views;
+  if (mask.dimension == 2) {
+    views.push_back(render_view(mask, snapshot, fluid, value, lo, hi, View{0, 1, 2, true, ""}, o.max_side));
+  } else {
+    const int side = o.max_side / 2;
+    views.push_back(render_view(mask, snapshot, fluid, value, lo, hi, View{0, 1, 2, true, "TOP"}, side));
+    views.push_back(render_view(mask, snapshot, fluid, value, lo, hi, View{0, 2, 1, false, "FRONT"}, side));
+  }
+  const int gap = 8, bar_h = 40;
+  int w = 0, h = 0;
+  for (const auto& v : views) {
+    w += v.width() + (w > 0 ? gap : 0);
+    h = std::max(h, v.height());
+  }
+  Raster img(w, h + bar_h, Rgb{255, 255, 255});
+  int x = 0;
+  for (const auto& v : views) {
+    img.blit(v, x, 0);
+    x += v.width() + gap;
   }
   char low[64], high[64];
   const char* unit = o.field == ParticleField::Speed ? "M/S" : "PA";

@@ -2,7 +2,8 @@
 #pragma once
 /// Pictures of a solver snapshot: fluid particles coloured by speed or pressure over the mold
 /// (grey) and the cavity (white), as in the seed paper's Figs. 6, 7, 9 and 10. 2D runs draw the
-/// plane; 3D runs draw the particles within one spacing of the mid-plane z = const.
+/// plane; 3D runs draw two projections side by side, from above (x-y) and from the front
+/// (x-z), with the mold's silhouette and farther particles darker.
 #include <string>
 
 #include "ladle/analysis/occupancy.hpp"
