@@ -51,8 +51,11 @@ int main(int argc, char** argv) {
     options.stop = &g_stop;
     options.resume = resume;
     ladle::RunResult r = ladle::run_case(config, options);
-    std::printf("ladle-solve: %s at t = %.4g s after %lld steps in %.1f s; %lld particles leaked; output in %s\n",
-                r.stop_reason.c_str(), r.time, r.steps, r.wall_seconds, r.leaked, config.run_dir().c_str());
+    std::printf(
+        "ladle-solve: %s at t = %.4g s after %lld steps in %.1f s; %lld particles leaked, %lld wall contacts put "
+        "back; output in %s\n",
+        r.stop_reason.c_str(), r.time, r.steps, r.wall_seconds, r.leaked, r.summary.value("wall_contacts", 0LL),
+        config.run_dir().c_str());
     return 0;
   } catch (const ladle::InputError& e) {
     std::fprintf(stderr, "ladle-solve: error: %s\n", e.what());

@@ -205,7 +205,7 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
     state.next_checkpoint_time = sim.time() + config.checkpoint_time_interval;
     state.log = "# ladle_format_version " + std::to_string(kFormatVersion) + "\n" +
                 "time_s,step,dt_s,dt_limit,fluid_count,kinetic_energy_J,max_speed_m_s,max_density_deviation,leaked,"
-                "injected_volume,scheduled_volume\n";
+                "injected_volume,scheduled_volume,wall_contacts\n";
   }
   std::vector<std::filesystem::path> kept;  // this run's checkpoints, oldest first
   if (!resumed_from.empty()) kept.push_back(resumed_from);
@@ -235,10 +235,10 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
       sched += g.scheduled_volume;
     }
     char buf[400];
-    std::snprintf(buf, sizeof buf, "%.9g,%lld,%.6g,%s,%zu,%.9g,%.6g,%.6g,%zu,%.9g,%.9g\n", sim.time(),
+    std::snprintf(buf, sizeof buf, "%.9g,%lld,%.6g,%s,%zu,%.9g,%.6g,%.6g,%zu,%.9g,%.9g,%lld\n", sim.time(),
                   (long long)sim.step_count(), sim.last_dt(), std::string(limit_name(sim.last_limit())).c_str(),
                   sim.fluid().size(), dg.kinetic_energy, dg.max_speed, dg.max_density_deviation, sim.leaks().size(),
-                  inj, sched);
+                  inj, sched, (long long)sim.wall_contacts());
     log << buf;
   };
   auto write_leaks = [&]() {
@@ -345,6 +345,7 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
   j["ghost_particles"] = sim.ghosts().size();
   j["wall_particles"] = sim.walls().size();
   j["leaked_particles"] = result.leaked;
+  j["wall_contacts"] = sim.wall_contacts();
   j["wall_seconds"] = result.wall_seconds;
   j["threads"] = omp_get_max_threads();
   j["fluid_volume"] = sim.fluid_volume();

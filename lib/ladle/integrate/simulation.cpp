@@ -350,6 +350,7 @@ void Simulation::write_state(StateWriter& out) const {
   out.put(limit_);
   out.put(steps_);
   out.put(next_id_);
+  out.put(wall_contacts_);
   out.put(diag_);
   out.put(times_);
 }
@@ -396,6 +397,7 @@ void Simulation::read_state(StateReader& in) {
   limit_ = in.get<TimeStepLimit>();
   steps_ = in.get<std::int64_t>();
   next_id_ = in.get<std::int64_t>();
+  wall_contacts_ = in.get<std::int64_t>();
   diag_ = in.get<StepDiagnostics>();
   times_ = in.get<PhaseTimes>();
 }
@@ -634,23 +636,47 @@ void Simulation::step(Real dt_cap) {
     advance_gate(gate, time_ - dt, dt, [&](const Vec3& x, const Vec3& vel) {
       fluid_.push(x, vel, s.rho0, s.rho0 * volume, next_id_++);
     });
-  // Leaks: a fluid particle stands for the volume dx^d around it; once its centre is more than
-  // dx/2 beyond the mold surface (signed distance below -dx/2) all of that volume has left the
-  // cavity, and it is removed and recorded, never lost silently. Particles in the wall skin
-  // (0 to dx/2 out) are still pushed back by the ghosts and the Lennard-Jones wall. The test
-  // runs in parallel; the removals (rare) follow serially, highest index first.
-  const double leak_depth = -0.5 * s.dx;
+  // Wall contact and leaks, by the cavity's signed distance (positive inside). The composite
+  // wall keeps fluid off the surface, but it has a trap: a particle that reaches the site of a
+  // Type II ghost (dx/2 inside the wall, on the continued lattice) feels no force from it,
+  // grad W(0) = 0, and the ghosts around it balance; the Lennard-Jones layer (r0 = dx/4 at a
+  // dx/2 spacing) leaves gaps at the midpoints. So a particle whose centre crossed the surface
+  // by less than dx is put back at r0 inside the cavity along the distance's gradient, and its
+  // velocity into the wall is removed (a "wall contact", counted). One that went beyond dx
+  // (through a gap, or a wall thinner than the ghost layers) is a leak: removed and recorded,
+  // never lost silently. The test runs in parallel; the removals (rare) follow serially.
+  const double leak_depth = -s.dx;
+  const double put_back = s.lj_r0;
+  const double probe = 0.25 * s.dx;  // the distance image is at dx/2: central differences over it
   const size_t nl = fluid_.size();
   im.leaving.resize(nl);
-#pragma omp parallel for schedule(static) if (nl > 4096)
+  long long contacts = 0;
+#pragma omp parallel for schedule(static) if (nl > 4096) reduction(+ : contacts)
   for (size_t i = 0; i < nl; ++i) {
-    const Vec3& x = fluid_.x[i];
+    Vec3& x = fluid_.x[i];
     bool out = false;
     for (int a = 0; a < d; ++a)
       if (a != s.periodic_axis && (x[a] < im.lo[a] || x[a] > im.hi[a])) out = true;
-    if (!out && im.signed_distance(x, d) < leak_depth) out = true;
+    const double dist = out ? 0.0 : im.signed_distance(x, d);
+    if (!out && dist < leak_depth) out = true;
     im.leaving[i] = out;
+    if (out || dist >= 0.0) continue;
+    Vec3 grad = Vec3::Zero();
+    for (int a = 0; a < d; ++a) {
+      Vec3 e = Vec3::Zero();
+      e[a] = probe;
+      grad[a] = im.signed_distance(x + e, d) - im.signed_distance(x - e, d);
+    }
+    if (!(grad.norm() > 0) || !std::isfinite(grad.norm())) continue;  // no direction: leave it to the wall forces
+    const Vec3 n = grad.normalized();
+    x += (put_back - dist) * n;
+    const double vn = fluid_.v_half[i].dot(n);
+    if (vn < 0) fluid_.v_half[i] -= vn * n;
+    const double vn_now = fluid_.v[i].dot(n);
+    if (vn_now < 0) fluid_.v[i] -= vn_now * n;
+    ++contacts;
   }
+  wall_contacts_ += contacts;
   for (size_t i = nl; i-- > 0;) {
     if (!im.leaving[i]) continue;
     leaks_.push_back(Leak{time_, fluid_.id[i], fluid_.x[i], fluid_.v_half[i]});

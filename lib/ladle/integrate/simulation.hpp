@@ -7,7 +7,8 @@
 ///   3. rates: continuity Eq. (6) and shear strain rate; momentum Eq. (7) with Eqs. (9)-(10),
 ///      gravity and the Type I Lennard-Jones force Eq. (16)
 ///   4. time step from CFL, force and viscous criteria; kick, drift
-///   5. inlets advance, full layers turn into fluid (section 2.4); leaks are counted and removed
+///   5. inlets advance, full layers turn into fluid (section 2.4); particles that crossed the
+///      wall by less than dx are put back (wall contacts), deeper ones are leaks, removed
 #include <functional>
 #include <memory>
 #include <optional>
@@ -69,6 +70,8 @@ class Simulation {
   const InletParticles& inlet() const { return inlet_; }
   const std::vector<GateInlet>& gates() const { return gates_; }
   const std::vector<Leak>& leaks() const { return leaks_; }
+  /// Fluid particles put back into the cavity after their centre crossed the wall (all steps).
+  std::int64_t wall_contacts() const { return wall_contacts_; }
   const SolverSettings& settings() const { return settings_; }
 
   /// Fluid and inlet particles with velocity, density, pressure, mass, kind, id (snapshot fields).
@@ -110,6 +113,7 @@ class Simulation {
   TimeStepLimit limit_ = TimeStepLimit::Cfl;
   std::int64_t steps_ = 0;
   std::int64_t next_id_ = 0;
+  std::int64_t wall_contacts_ = 0;
   StepDiagnostics diag_;
   PhaseTimes times_;
 };
