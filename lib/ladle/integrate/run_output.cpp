@@ -62,9 +62,13 @@ std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path&
 }
 
 /// What a checkpoint must agree on with the case that resumes it: every setting except the
-/// end time, the thread count, the checkpoint intervals and where the files lie.
+/// end time, the stop fill fraction, the instability guard's limits (a run stopped by the guard
+/// can go on with a wider one), the thread count, the checkpoint intervals and where the files lie.
 std::uint64_t case_fingerprint(CaseConfig c) {
   c.end_time = c.start_time + 1.0;
+  c.stop_fill_fraction = 1.0;
+  c.max_density_deviation = 1.0;
+  c.min_time_step = 0.0;
   c.threads = 0;
   c.checkpoint_wall_interval = c.checkpoint_time_interval = 0.0;
   c.output_dir.clear();
@@ -178,7 +182,9 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
       try {
         StateReader in = read_state_file(path);
         if (in.get<std::uint64_t>() != fingerprint)
-          throw StateFileError("written for other case settings (only end_time, threads and [checkpoint] may change)");
+          throw StateFileError(
+              "written for other case settings (only end_time, stop_fill_fraction, max_density_deviation, "
+              "min_time_step, threads and [checkpoint] may change)");
         sim.read_state(in);
         state.read(in);
         if (!in.at_end()) throw StateFileError("unexpected bytes after the state");

@@ -61,7 +61,9 @@ class StateWriter {
   const std::string& bytes() const { return bytes_; }
 
  private:
-  void append(const void* p, size_t n) { bytes_.append(static_cast<const char*>(p), n); }
+  void append(const void* p, size_t n) {
+    if (n > 0) bytes_.append(static_cast<const char*>(p), n);  // an empty vector's data() may be null
+  }
   std::string bytes_;
 };
 
@@ -96,6 +98,7 @@ class StateReader {
  private:
   void take(void* p, size_t n) {
     if (n > bytes_.size() - pos_) throw StateFileError("payload ends early");
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not see
     std::memcpy(p, bytes_.data() + pos_, n);
     pos_ += n;
   }
