@@ -213,9 +213,12 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
                 "time_s,step,dt_s,dt_limit,fluid_count,kinetic_energy_J,max_speed_m_s,max_density_deviation,leaked,"
                 "injected_volume,scheduled_volume,wall_contacts\n";
   }
+  std::ostringstream log;
+  log << state.log;
   std::vector<std::filesystem::path> kept;  // this run's checkpoints, oldest first
   if (!resumed_from.empty()) kept.push_back(resumed_from);
   auto write_checkpoint = [&]() {
+    state.log = log.str();
     StateWriter out;
     out.put(fingerprint);
     sim.write_state(out);
@@ -231,8 +234,6 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
 
   write_text_atomically(run_dir / "case.resolved.toml", resolved_case_toml(config));
   auto& pvd = state.pvd;
-  std::ostringstream log;
-  log << state.log;
   auto log_line = [&]() {
     const auto& dg = sim.diagnostics();
     double inj = 0, sched = 0;
@@ -275,7 +276,6 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
   // A checkpoint holds the loop's state before the stop's own snapshot, so a resumed or
   // extended run (a later --end-time) goes on as if it had never stopped.
   auto checkpoint_then_snapshot = [&](bool always) {
-    state.log = log.str();
     write_checkpoint();
     if (always || pvd.empty() || pvd.back().first < sim.time() - eps) write_snapshot();
   };
@@ -308,7 +308,6 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
       if (by_time || by_wall) {
         while (config.checkpoint_time_interval > 0 && state.next_checkpoint_time <= sim.time() + eps)
           state.next_checkpoint_time += config.checkpoint_time_interval;
-        state.log = log.str();
         write_checkpoint();
         wall_at_checkpoint = progress.elapsed_s();
       }

@@ -326,7 +326,6 @@ void Simulation::write_state(StateWriter& out) const {
   for (const auto* v : {&f.rho, &f.rho_half, &f.drho, &f.drho_prev, &f.p, &f.m}) out.put_vector(*v);
   out.put_vector(f.strain);
   out.put_vector(f.id);
-  out.put_vector(ghosts_.strain);  // the only ghost field a step reads before refreshing it
   out.put_vector(inlet_.x);
   out.put_vector(inlet_.v);
   out.put_vector(inlet_.gate);
@@ -370,10 +369,6 @@ void Simulation::read_state(StateReader& in) {
                       f.drho.size(), f.drho_prev.size(), f.p.size(), f.m.size(), f.id.size()})
     if (size != n) throw StateFileError("fluid arrays of unequal length");
   if (f.with_strain && f.strain.size() != n) throw StateFileError("fluid strain array of the wrong length");
-  std::vector<std::array<Real, 6>> ghost_strain;
-  in.get_vector(ghost_strain);
-  if (ghost_strain.size() != ghosts_.strain.size()) throw StateFileError("ghost count differs from this mesh");
-  ghosts_.strain = std::move(ghost_strain);
   in.get_vector(inlet_.x);
   in.get_vector(inlet_.v);
   in.get_vector(inlet_.gate);
