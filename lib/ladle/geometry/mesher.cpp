@@ -15,6 +15,7 @@
 
 #include "ladle/core/atomic_file.hpp"
 #include "ladle/core/error.hpp"
+#include "ladle/core/hash.hpp"
 #include "ladle/geometry/boundary_sampling.hpp"
 #include "ladle/geometry/mold_surface.hpp"
 #include "ladle/particles/particle_kind.hpp"
@@ -26,14 +27,11 @@ using namespace geometry;
 
 std::string fnv1a_of_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = fnv1a64(nullptr, 0);
   char buf[65536];
   while (in) {
     in.read(buf, sizeof buf);
-    for (std::streamsize k = 0; k < in.gcount(); ++k) {
-      h ^= static_cast<unsigned char>(buf[k]);
-      h *= 1099511628211ULL;
-    }
+    h = fnv1a64(buf, static_cast<size_t>(in.gcount()), h);
   }
   char out[24];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));

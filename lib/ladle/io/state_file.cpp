@@ -32,15 +32,6 @@ void write_all(int fd, const char* p, size_t n, const std::filesystem::path& pat
 
 }  // namespace
 
-std::uint64_t fnv1a64(const void* data, size_t size, std::uint64_t hash) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t k = 0; k < size; ++k) {
-    hash ^= p[k];
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
-
 void write_state_file(const std::filesystem::path& path, const StateWriter& payload) {
   const std::string& body = payload.bytes();
   std::string header(kHeaderBytes, '\0');

@@ -21,6 +21,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "ladle/core/hash.hpp"
 #include "ladle/core/types.hpp"
 
 namespace ladle {
@@ -31,9 +32,6 @@ inline constexpr std::uint32_t kStateFileVersion = 1;
 struct StateFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-/// FNV-1a 64 of a byte range (also used to fingerprint the fixed particles of a run).
-std::uint64_t fnv1a64(const void* data, size_t size, std::uint64_t hash = 0xcbf29ce484222325ull);
 
 /// Values stored as their bytes: trivially copyable types and Eigen's fixed-size Vec3 (three
 /// contiguous doubles, though Eigen declares its own copy constructor).
