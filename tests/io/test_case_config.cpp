@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ladle/core/error.hpp"
 #include "ladle/io/case_config.hpp"
 
@@ -50,6 +52,22 @@ TEST(CaseConfig, ReadsUnitsAndDefaults) {
   EXPECT_DOUBLE_EQ(c.gates[0].centre.y(), -0.02);
   EXPECT_DOUBLE_EQ(c.gates[0].schedule.speed(0.1, 1.0), 2.1);
   EXPECT_DOUBLE_EQ(c.h(), 1.3e-3);
+  EXPECT_DOUBLE_EQ(c.tension_limit, 0.1);
+}
+
+TEST(CaseConfig, TensionLimitIsANumberOrNone) {
+  auto with = [](const std::string& value) {
+    std::string text = kMinimal;
+    text.replace(text.find("end_time"), 0, "tension_limit = " + value + "\n");
+    return text;
+  };
+  EXPECT_DOUBLE_EQ(parse_case(with("0.25"), "case.toml", "/base").tension_limit, 0.25);
+  EXPECT_TRUE(std::isinf(parse_case(with("\"none\""), "case.toml", "/base").tension_limit));
+  EXPECT_EQ(error_of(with("-1")), "case.toml: solver.tension_limit (line 13): must be a number >= 0 or \"none\"");
+  EXPECT_EQ(error_of(with("\"off\"")), "case.toml: solver.tension_limit (line 13): must be a number >= 0 or \"none\"");
+  // "none" survives the resolved case that checkpoints compare.
+  CaseConfig none = parse_case(with("\"none\""), "case.toml", "/base");
+  EXPECT_TRUE(std::isinf(parse_case(resolved_case_toml(none), "resolved.toml", "/").tension_limit));
 }
 
 TEST(CaseConfig, UnknownKeyIsNamed) {
@@ -93,4 +111,5 @@ TEST(CaseConfig, ResolvedCaseReadsBack) {
   EXPECT_DOUBLE_EQ(r.gates[0].width, c.gates[0].width);
   EXPECT_DOUBLE_EQ(r.slice->offset, c.slice->offset);
   EXPECT_EQ(r.mold_file, c.mold_file);
+  EXPECT_DOUBLE_EQ(r.tension_limit, c.tension_limit);
 }

@@ -22,6 +22,19 @@ TEST(TaitEos, Equation11) {
   EXPECT_NEAR((eos.pressure(1000.001) - eos.pressure(999.999)) / 0.002, 1600.0, 1e-3);
 }
 
+TEST(TaitEos, TensionFloor) {
+  TaitEos unbounded(1000.0, 40.0);
+  EXPECT_LT(unbounded.pressure(900.0), -0.5 * unbounded.p0);  // Eq. (11) alone: (0.9)^7 - 1 = -0.52
+  TaitEos floored(1000.0, 40.0, 0.1);
+  EXPECT_DOUBLE_EQ(floored.min_pressure, -0.1 * floored.p0);
+  EXPECT_DOUBLE_EQ(floored.pressure(900.0), -0.1 * floored.p0);
+  // Above the floor nothing changes, compression included.
+  EXPECT_DOUBLE_EQ(floored.pressure(995.0), unbounded.pressure(995.0));
+  EXPECT_DOUBLE_EQ(floored.pressure(1020.0), unbounded.pressure(1020.0));
+  TaitEos no_tension(1000.0, 40.0, 0.0);
+  EXPECT_DOUBLE_EQ(no_tension.pressure(999.0), 0.0);
+}
+
 TEST(LennardJones, Equation16) {
   LennardJones lj{0.25e-3, 20.0, 12.0, 4.0};
   EXPECT_EQ(lj.factor(0.26e-3), 0.0);   // beyond r0: nothing

@@ -50,6 +50,7 @@ SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   s.beta = c.beta_viscosity;
   s.eta_ratio = c.eta_ratio;
   s.density_diffusion = c.density_diffusion;
+  s.tension_limit = c.tension_limit;
   s.cfl = c.cfl;
   s.periodic_axis = c.periodic_axis;
   s.start_time = c.start_time;
@@ -120,7 +121,7 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
   const auto& s = settings_;
   const int d = s.dimension;
   const Real volume = std::pow(s.dx, d);
-  impl_->eos = TaitEos(s.rho0, s.sound_speed);
+  impl_->eos = TaitEos(s.rho0, s.sound_speed, s.tension_limit);
   const std::string file = "mesh particles";
   const auto& kind = mesh.require("kind", 1, file).values;
   const auto& normal = mesh.require("normal", 3, file).values;

@@ -22,6 +22,7 @@ struct SolverSettings {
   ViscosityModel viscosity_model = ViscosityModel::Morris;
   Real lj_r0 = 0.25e-3, lj_b0 = 20.0, lj_a = 12.0, lj_b = 4.0;
   Real alpha = 0.01, beta = 0.0, eta_ratio = 0.1;
+  Real tension_limit = 0.1;  ///< largest fluid tension as a fraction of p0 = rho0 c^2 / 7; inf = none
   Real density_diffusion = 0.1;  ///< delta of Molteni & Colagrossi (2009); 0 = the paper's scheme alone
   Real cfl = 0.2;
   int periodic_axis = -1;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -349,6 +350,14 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   c.eta_ratio = so.number("artificial_viscosity_eta", 0.1);
   c.density_diffusion = so.number("density_diffusion", 0.1);
   if (!(c.density_diffusion >= 0 && c.density_diffusion <= 1)) so.fail("density_diffusion", "must lie in [0, 1]");
+  if (so.has("tension_limit") && so.node("tension_limit")->is_string()) {
+    if (so.string("tension_limit") != "none") so.fail("tension_limit", "must be a number >= 0 or \"none\"");
+    c.tension_limit = std::numeric_limits<Real>::infinity();
+  } else {
+    c.tension_limit = so.number("tension_limit", 0.1);
+    if (!(c.tension_limit >= 0 && std::isfinite(c.tension_limit)))
+      so.fail("tension_limit", "must be a number >= 0 or \"none\"");
+  }
   if (c.alpha_viscosity < 0 || c.beta_viscosity < 0) so.fail("artificial_viscosity_alpha", "must not be negative");
   if (!(c.eta_ratio > 0)) so.fail("artificial_viscosity_eta", "must be positive");
   c.stop_fill_fraction = so.number("stop_fill_fraction", 1.0);
@@ -477,7 +486,9 @@ std::string resolved_case_toml(const CaseConfig& c) {
     << "\noutput_interval = " << fmt(c.output_interval) << "\ncfl = " << fmt(c.cfl)
     << "\nartificial_viscosity_alpha = " << fmt(c.alpha_viscosity) << "\nartificial_viscosity_beta = "
     << fmt(c.beta_viscosity) << "\nartificial_viscosity_eta = " << fmt(c.eta_ratio)
-    << "\ndensity_diffusion = " << fmt(c.density_diffusion) << "\nstop_fill_fraction = " << fmt(c.stop_fill_fraction) << "\nperiodic = \""
+    << "\ndensity_diffusion = " << fmt(c.density_diffusion) << "\ntension_limit = "
+    << (std::isfinite(c.tension_limit) ? fmt(c.tension_limit) : std::string("\"none\""))
+    << "\nstop_fill_fraction = " << fmt(c.stop_fill_fraction) << "\nperiodic = \""
     << (c.periodic_axis < 0 ? "none" : axes[c.periodic_axis]) << "\"\nthreads = " << c.threads
     << "\nmax_density_deviation = " << fmt(c.max_density_deviation) << "\nmin_time_step = " << fmt(c.min_time_step)
     << "\n\n[checkpoint]\nwall_interval = " << fmt(c.checkpoint_wall_interval)

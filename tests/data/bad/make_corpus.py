@@ -336,6 +336,10 @@ add("case_schedule_decreasing", "ladle-mesh", 2,
 add("case_end_before_start", "ladle-post", 2,
     f"ladle-post: error: {P}: solver.end_time (line 18): must be later than start_time",
     "the run ends before it starts", replace=[("end_time = 0.01\n", "start_time = 0.5\nend_time = 0.25\n")])
+add("case_tension_limit_word", "ladle-solve", 2,
+    f'ladle-solve: error: {P}: solver.tension_limit (line 17): must be a number >= 0 or "none"',
+    "a tension limit that is neither a number nor none",
+    replace=[("end_time = 0.01\n", "tension_limit = \"off\"\nend_time = 0.01\n")])
 add("case_toml_syntax", "ladle-mesh", 2,
     f"ladle-mesh: error: {P}: line 14, column 6: could not determine value type",
     "a TOML syntax error", replace=[("dx = 1\n", "dx = = 1\n")])
