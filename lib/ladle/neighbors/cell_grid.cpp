@@ -35,22 +35,6 @@ void CellGrid::configure(const Vec3& lo, const Vec3& hi, double cell_size, int d
   start_.assign(static_cast<size_t>(n_cells()) + 1, 0);
 }
 
-std::array<int, 3> CellGrid::coords_of(const Vec3& p) const {
-  std::array<int, 3> c{0, 0, 0};
-  for (int a = 0; a < dimension_; ++a) {
-    double s = (p[a] - lo_[a]) * inv_cell_;
-    if (a == periodic_axis_) s = (p[a] - lo_[a]) * (dims_[static_cast<size_t>(a)] / period_);
-    int i = int(std::floor(s));
-    c[static_cast<size_t>(a)] = std::clamp(i, 0, dims_[static_cast<size_t>(a)] - 1);
-  }
-  return c;
-}
-
-int CellGrid::cell_of(const Vec3& p) const {
-  auto c = coords_of(p);
-  return cell_index(c[0], c[1], c[2]);
-}
-
 void CellGrid::mark_stencils_with_particles() {
   const size_t nc = static_cast<size_t>(n_cells());
   near_particles_.assign(nc, 0);

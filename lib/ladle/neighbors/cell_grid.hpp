@@ -6,6 +6,8 @@
 /// the fluid grid holds fluid only, so the cost follows the fluid, not the mold's size.
 ///
 /// A periodic axis wraps cells and displacements (minimum image).
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -27,8 +29,22 @@ class CellGrid {
   /// clamped into the border cells (they still find their neighbours).
   void build(const std::vector<Vec3>& positions);
 
-  int cell_of(const Vec3& p) const;
-  std::array<int, 3> coords_of(const Vec3& p) const;
+  // Inline: called per target and source in every neighbour loop (8 % of a 2D fill's time
+  // as an out-of-line call).
+  int cell_of(const Vec3& p) const {
+    const auto c = coords_of(p);
+    return cell_index(c[0], c[1], c[2]);
+  }
+  std::array<int, 3> coords_of(const Vec3& p) const {
+    std::array<int, 3> c{0, 0, 0};
+    for (int a = 0; a < dimension_; ++a) {
+      const size_t ua = static_cast<size_t>(a);
+      const double s = a == periodic_axis_ ? (p[a] - lo_[a]) * (dims_[ua] / period_) : (p[a] - lo_[a]) * inv_cell_;
+      const int i = int(std::floor(s));
+      c[ua] = i < 0 ? 0 : (i >= dims_[ua] ? dims_[ua] - 1 : i);
+    }
+    return c;
+  }
   int cell_index(int i, int j, int k) const { return (k * dims_[1] + j) * dims_[0] + i; }
   const std::array<int, 3>& dims() const { return dims_; }
   int n_cells() const { return dims_[0] * dims_[1] * dims_[2]; }
