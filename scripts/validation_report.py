@@ -38,6 +38,19 @@ def columns(path, pairs):
     return out
 
 
+def front_rms(T, Z, ref, shift=0.0):
+    """Relative RMS of the simulated front Z(T - shift) against reference points (T, z), 0 < T <= 3."""
+    def at(t):
+        if t <= T[0]:
+            return Z[0]
+        for k in range(1, len(T)):
+            if T[k] >= t:
+                return Z[k - 1] + (Z[k] - Z[k - 1]) * (t - T[k - 1]) / (T[k] - T[k - 1])
+        return Z[-1]
+    e = [((at(t - shift) - z) / z) ** 2 for t, z in ref if 0 < t <= 3]
+    return math.sqrt(sum(e) / len(e))
+
+
 def verdict(ok):
     return "pass" if ok else "**FAIL**"
 
@@ -58,8 +71,12 @@ def main():
           "`data/cases/validation/` (still water 2D/3D, dam break 2D/3D).", ""]
     if quick:
         md += ["**These figures come from `scripts/validate --quick`, the CI resolutions** (the dx column",
-               "says which); the full-resolution run (`scripts/validate`) takes about an hour on this",
-               "2-core machine and has not been recorded here yet.", ""]
+               "says which), not from the full-resolution run (`scripts/validate`, about 20 minutes on one",
+               "core of this machine).", ""]
+    else:
+        md += ["These figures come from the full-resolution run (`scripts/validate`, about 20 minutes on",
+               "one core of this machine); the dx column says which resolution. The GoogleTests of",
+               "`scripts/test` run the same scenarios at the coarser CI resolutions of `--quick`.", ""]
 
     md += ["## 1. Still water in a tank", "",
            "Target: time-averaged pressure within 2 % of rho g (H - z) in every depth bin below the top 3 dx;",
@@ -79,7 +96,15 @@ def main():
         plt.plot(pe, ze, "k-", lw=1)
     plt.xlabel("pressure (Pa)"); plt.ylabel("z (m)"); plt.legend(); plt.title("Still water: p vs rho g (H - z)")
     plt.tight_layout(); plt.savefig(os.path.join(figs, "still_water.png"), dpi=110); plt.close()
-    md += ["", "![still water](validation/still_water.png)", ""]
+    md += ["", "![still water](validation/still_water.png)", "",
+           "Where a bin fails, it is the one just below the top 3 dx, and the error there is small in",
+           "absolute terms: in the 2D tank at dx = 2 mm, p is about 2 Pa under rho g (H - z) in the top",
+           "20 mm (the free surface has settled about 0.1 dx below H as the kernel-truncated top rows",
+           "rearranged), which is 2.5 % at 3.5 dx depth and 0.2 % at mid-depth; near the floor the",
+           "time average is 1 % (10 Pa) low. Checked on 2026-12-13 at dx = 2 mm: settling twice as long",
+           "(3 s) gave 2.7 % / 2.9 % (free / no slip), no density diffusion 2.6 % / 2.2 % with a noisier",
+           "profile, so neither the settling time nor the diffusion's hydrostatic correction explains it.",
+           "At the CI resolution (dx = 4 mm, `--quick`) the 2D tanks pass (1.68 %, 1.86 %).", ""]
 
     md += ["## 2. Dam break, Martin & Moyce (1952)", "",
            "Square column a = 57.15 mm, height 2a, in a tank 6a long. Surge front Z/a against",
@@ -93,23 +118,36 @@ def main():
             ok = r["rms_pysph"] <= 0.05 and r["rms_lethe"] <= 0.05 and r["leaks"] == 0
             md.append(f"| {dim}D {wall} | a/{round(0.05715/r['dx'])} | {100*r['rms_pysph']:.1f} % | "
                       f"{100*r['rms_lethe']:.1f} % | {r['leaks']} | {verdict(ok)} |")
+    py = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_pysph.csv")) if not l.startswith("#"))][1:]
+    le = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_lethe.csv")) if not l.startswith("#"))][1:]
+    py = [(float(r[2]), float(r[3])) for r in py if abs(float(r[1]) - 0.05715) < 1e-6]
+    le = [(float(r[0]), float(r[1])) for r in le]
     plt.figure(figsize=(5, 4))
+    offsets = []
     for dim in (2, 3):
         for wall in ("free_slip", "no_slip"):
             ((T, Z),) = columns(os.path.join(out, f"dam_break_{dim}d_{wall}.csv"), [(0, 1)])
             plt.plot(T, Z, "-", label=f"SPH {dim}D {wall}")
-    py = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_pysph.csv")) if not l.startswith("#"))][1:]
-    le = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_lethe.csv")) if not l.startswith("#"))][1:]
-    plt.plot([float(r[2]) for r in py if abs(float(r[1]) - 0.05715) < 1e-6],
-             [float(r[3]) for r in py if abs(float(r[1]) - 0.05715) < 1e-6], "ko", label="M&M (PySPH digit.)")
-    plt.plot([float(r[0]) for r in le], [float(r[1]) for r in le], "k^", label="M&M (Lethe digit.)")
+            # Diagnostic only (the verdict above uses no shift): the clock offset that fits best.
+            shift = min((front_rms(T, Z, py, k / 1000) + front_rms(T, Z, le, k / 1000), k / 1000) for k in range(0, 600, 5))[1]
+            offsets.append((dim, wall, shift, front_rms(T, Z, py, shift), front_rms(T, Z, le, shift)))
+    plt.plot([t for t, _ in py], [z for _, z in py], "ko", label="M&M (PySPH digit.)")
+    plt.plot([t for t, _ in le], [z for _, z in le], "k^", label="M&M (Lethe digit.)")
     plt.xlim(0, 3.2); plt.ylim(1, 4.5); plt.xlabel("T = t sqrt(2g/a)"); plt.ylabel("Z / a"); plt.legend(fontsize=7)
     plt.tight_layout(); plt.savefig(os.path.join(figs, "dam_break.png"), dpi=110); plt.close()
     md += ["", "![dam break](validation/dam_break.png)", "",
-           "The simulated surge runs ahead of the experiment from T of about 0.6 on; its late slope",
-           "matches the experiment's. Refining dx (a/16 to a/32) and a no-slip floor change the",
-           "error by less than 2 points, so it is not a resolution effect. Experiments of this kind are",
-           "known to lag inviscid models early on (the gate is lifted in a finite time); this is not",
+           "The simulated surge runs ahead of the experiment from the start, and the lead does not",
+           "shrink with resolution: at the CI resolutions (2D a/16, 3D a/8) the 2D free-slip RMS is",
+           "11.3 % / 9.4 % and the 3D one 5.2 % / 4.0 %, at full resolution (a/40, a/16) more. Finer",
+           "particles have less numerical dissipation and move closer to the inviscid front, which is",
+           "faster than the experiment's. The shape agrees: started a clock offset dT later, the",
+           "simulated front matches both digitisations closely (a diagnostic, not the verdict):", "",
+           "| case | best offset dT | (t, for a = 57.15 mm) | RMS vs PySPH | RMS vs Lethe |", "|---|---|---|---|---|"]
+    for dim, wall, shift, rp, rl in offsets:
+        md.append(f"| {dim}D {wall} | {shift:.3f} | {1e3 * shift / math.sqrt(2 * 9.81 / 0.05715):.0f} ms | "
+                  f"{100 * rp:.1f} % | {100 * rl:.1f} % |")
+    md += ["", "A constant lag of about 10 to 15 ms is what a release that takes a finite time gives;",
+           "dam-break experiments are known to lag models early on for that reason. It is not",
            "corrected here, and the 5 % target is not met.", ""]
 
     md += ["## 3. Plane Poiseuille flow (Morris et al. 1997)", "",
@@ -157,7 +195,7 @@ def main():
     md += ["", "![Lobovsky](validation/lobovsky.png)", "",
            "The time of the first impact agrees with the experiment within 0.02 t sqrt(g/H). Its",
            "amplitude does not: weakly compressible SPH puts an acoustic spike on a wall hit, and a",
-           "point sample h inside the wall at dx = H/30 catches it (the experiment's sensor averages",
+           "point sample h inside the wall catches it (the experiment's sensor averages",
            "over 4.5 mm and its curves are percentiles over repeats). A pressure averaged over the",
            "sensor's area and finer dx are the next steps; the figure here is a fail.", ""]
 
