@@ -3,7 +3,6 @@
 
 usage: validation_report.py OUT_DIR REFDATA_DIR DOCS_DIR
 """
-import csv
 import json
 import math
 import os
@@ -51,6 +50,12 @@ def front_rms(T, Z, ref, shift=0.0):
     return math.sqrt(sum(e) / len(e))
 
 
+def save_figure(figs, name):
+    """Saves the current figure as docs/validation/NAME.png; returns its Markdown line."""
+    plt.tight_layout(); plt.savefig(os.path.join(figs, name + ".png"), dpi=110); plt.close()
+    return f"![{name.replace('_', ' ')}](validation/{name}.png)"
+
+
 def verdict(ok):
     return "pass" if ok else "**FAIL**"
 
@@ -95,8 +100,7 @@ def main():
         plt.plot(ps, zs, style, ms=3, label=f"SPH {dim}D")
         plt.plot(pe, ze, "k-", lw=1)
     plt.xlabel("pressure (Pa)"); plt.ylabel("z (m)"); plt.legend(); plt.title("Still water: p vs rho g (H - z)")
-    plt.tight_layout(); plt.savefig(os.path.join(figs, "still_water.png"), dpi=110); plt.close()
-    md += ["", "![still water](validation/still_water.png)", "",
+    md += ["", save_figure(figs, "still_water"), "",
            "Where a bin fails, it is the one just below the top 3 dx, and the error there is small in",
            "absolute terms: in the 2D tank at dx = 2 mm, p is about 2 Pa under rho g (H - z) in the top",
            "20 mm (the free surface has settled about 0.1 dx below H as the kernel-truncated top rows",
@@ -118,8 +122,8 @@ def main():
             ok = r["rms_pysph"] <= 0.05 and r["rms_lethe"] <= 0.05 and r["leaks"] == 0
             md.append(f"| {dim}D {wall} | a/{round(0.05715/r['dx'])} | {100*r['rms_pysph']:.1f} % | "
                       f"{100*r['rms_lethe']:.1f} % | {r['leaks']} | {verdict(ok)} |")
-    py = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_pysph.csv")) if not l.startswith("#"))][1:]
-    le = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_lethe.csv")) if not l.startswith("#"))][1:]
+    _, py = read_csv(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_pysph.csv"))
+    _, le = read_csv(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_lethe.csv"))
     py = [(float(r[2]), float(r[3])) for r in py if abs(float(r[1]) - 0.05715) < 1e-6]
     le = [(float(r[0]), float(r[1])) for r in le]
     plt.figure(figsize=(5, 4))
@@ -134,8 +138,7 @@ def main():
     plt.plot([t for t, _ in py], [z for _, z in py], "ko", label="M&M (PySPH digit.)")
     plt.plot([t for t, _ in le], [z for _, z in le], "k^", label="M&M (Lethe digit.)")
     plt.xlim(0, 3.2); plt.ylim(1, 4.5); plt.xlabel("T = t sqrt(2g/a)"); plt.ylabel("Z / a"); plt.legend(fontsize=7)
-    plt.tight_layout(); plt.savefig(os.path.join(figs, "dam_break.png"), dpi=110); plt.close()
-    md += ["", "![dam break](validation/dam_break.png)", "",
+    md += ["", save_figure(figs, "dam_break"), "",
            "The simulated surge runs ahead of the experiment from the start, and the lead does not",
            "shrink with resolution: at the CI resolutions (2D a/16, 3D a/8) the 2D free-slip RMS is",
            "11.3 % / 9.4 % and the 3D one 5.2 % / 4.0 %, at full resolution (a/40, a/16) more. Finer",
@@ -164,9 +167,8 @@ def main():
         (ys, us), (ye, ue) = columns(os.path.join(out, f"poiseuille_{m}.csv"), [(0, 1), (2, 3)])
         plt.plot(ys, us, "o-" if m == "morris" else "s--", ms=3, label=f"SPH {m}")
     plt.plot(ye, ue, "k-", label="exact")
-    plt.xlabel("y (m)"); plt.ylabel("u (m/s)"); plt.legend(); plt.tight_layout()
-    plt.savefig(os.path.join(figs, "poiseuille.png"), dpi=110); plt.close()
-    md += ["", "![Poiseuille](validation/poiseuille.png)", "",
+    plt.xlabel("y (m)"); plt.ylabel("u (m/s)"); plt.legend()
+    md += ["", save_figure(figs, "poiseuille"), "",
            "The paper's strain-rate form of the laminar term shows odd-even row decoupling (two nested",
            "first derivatives); this is why Morris is the default.", ""]
 
@@ -183,7 +185,7 @@ def main():
                   f"{r['ref_peak_median']:.2f} | {r['ref_peak_time']:.3f} | [{r['ref_band_low']:.2f}, {r['ref_band_high']:.2f}] | "
                   f"{'inside band' if ok else '**outside band**'} |")
     plt.figure(figsize=(6, 3.5))
-    rows = [r for r in csv.reader(l for l in open(os.path.join(refdata, "dambreak/lobovsky_2014_H300_sensor2_pressure_percentiles.csv")) if not l.startswith("#"))][1:]
+    _, rows = read_csv(os.path.join(refdata, "dambreak/lobovsky_2014_H300_sensor2_pressure_percentiles.csv"))
     t = [float(r[0]) for r in rows]
     plt.fill_between(t, [float(r[1]) for r in rows], [float(r[3]) for r in rows], color="0.85", label="exp. 2.5-97.5 %")
     plt.plot(t, [float(r[2]) for r in rows], "k-", lw=1, label="exp. median")
@@ -191,8 +193,7 @@ def main():
         ((ts, ps),) = columns(os.path.join(out, f"lobovsky_{wall}.csv"), [(0, 1)])
         plt.plot(ts, ps, "-", lw=1, label=f"SPH {wall}")
     plt.xlim(2.0, 3.0); plt.xlabel("t sqrt(g/H)"); plt.ylabel("p / (rho g H)"); plt.legend(fontsize=7)
-    plt.tight_layout(); plt.savefig(os.path.join(figs, "lobovsky.png"), dpi=110); plt.close()
-    md += ["", "![Lobovsky](validation/lobovsky.png)", "",
+    md += ["", save_figure(figs, "lobovsky"), "",
            "The time of the first impact agrees with the experiment within 0.02 t sqrt(g/H). Its",
            "amplitude does not: weakly compressible SPH puts an acoustic spike on a wall hit, and a",
            "point sample h inside the wall catches it (the experiment's sensor averages",
