@@ -98,8 +98,21 @@ Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, cons
   }
   double lo = o.low, hi = o.high;
   if (!(hi > lo)) {
-    lo = value.empty() ? 0.0 : *std::min_element(value.begin(), value.end());
-    hi = value.empty() ? 1.0 : *std::max_element(value.begin(), value.end());
+    // The 0.5 and 99.5 percentiles, not min and max: a handful of particles at an impact
+    // (or at the tension floor) would otherwise take the whole scale and hide the hydrostatic
+    // gradient. Particles beyond take the end colours.
+    lo = 0.0;
+    hi = 1.0;
+    if (!value.empty()) {
+      std::vector<double> sorted = value;
+      const size_t n = sorted.size();
+      const size_t ilo = static_cast<size_t>(std::floor(0.005 * double(n - 1)));
+      const size_t ihi = static_cast<size_t>(std::ceil(0.995 * double(n - 1)));
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(ilo), sorted.end());
+      lo = sorted[ilo];
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(ihi), sorted.end());
+      hi = sorted[ihi];
+    }
     if (!(hi > lo)) { lo = 0; hi = 1; }
   }
   // 2D: the plane. 3D: the whole fill seen from above (x-y) and from the front (x-z), side by side.

@@ -16,7 +16,7 @@ enum class ParticleField { Speed, Pressure };
 
 struct ParticlePictureOptions {
   ParticleField field = ParticleField::Speed;
-  double low = 0.0, high = 0.0;  ///< colour range; high <= low picks the snapshot's range
+  double low = 0.0, high = 0.0;  ///< colour range; high <= low: the snapshot's 0.5-99.5 percentiles
   int max_side = 640;            ///< longest side of the picture, pixels
   std::string title;
 };
