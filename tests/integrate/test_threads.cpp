@@ -2,7 +2,9 @@
 // The step's results do not depend on the OpenMP thread count: every rate is a gather over a
 // target's own neighbours in a fixed order, so a small dam break run with 1 and with 2 threads
 // must agree to rounding (in practice bitwise). The cases hold more than 4096 fluid particles
-// so that the parallel regions (if (n > 4096)) really run on two threads.
+// so that the rate loop (over 512 targets), the ghost update (over 1024 ghosts) and the wall
+// test (over 4096) really run on two threads; the element-wise streams go parallel from
+// 32768 particles and cannot depend on the thread count.
 #include <gtest/gtest.h>
 #include <omp.h>
 

@@ -75,7 +75,9 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
 template <class Kernel>
 void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t end, const SphSource& fluid,
                    const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp) {
-#pragma omp parallel for schedule(static) if (end - begin > 1024)
+// Dynamic chunks: a ghost far from the fluid costs one lookup, one near it a Shepard sum, and
+// early in a fill the busy ones sit together (a static split gave one thread most of them).
+#pragma omp parallel for schedule(dynamic, 128) if (end - begin > 1024)
   for (size_t a = begin; a < end; ++a) {
     const Vec3 xa = g.detecting_point[a];
     // No fluid near A' (one lookup, most ghosts early in a fill): the same as a zero weight.

@@ -450,11 +450,15 @@ void Simulation::step(Real dt_cap) {
   const int d = s.dimension;
   const Real volume = std::pow(s.dx, d);
   const size_t n = fluid_.size();
+  // Streaming loops (a few flops per particle) go parallel only above this many particles:
+  // waking a passive-waiting thread costs tens of microseconds, more than 30 000 particles'
+  // worth of such a loop (the seed fill's 2-thread integrate phase took 11 s against 5 s on one).
+  constexpr size_t kParallelStream = 32768;
 
   // 1. Predictor: values at integer time n from the half step, Eq. (12) leapfrog.
   auto t0 = clock::now();
   const double half_prev = 0.5 * dt_prev_;
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > kParallelStream)
   for (size_t i = 0; i < n; ++i) {
     fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a_prev[i];
     fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho_prev[i];
@@ -557,7 +561,7 @@ void Simulation::step(Real dt_cap) {
   t0 = clock::now();
   double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
   long bad = -1;
-#pragma omp parallel for schedule(static) if (n > 4096) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
+#pragma omp parallel for schedule(static) if (n > kParallelStream) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
   for (size_t i = 0; i < n; ++i) {
     fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a[i];
     fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho[i];
@@ -612,7 +616,7 @@ void Simulation::step(Real dt_cap) {
 
   const double dt = dt_;
   const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > kParallelStream)
   for (size_t i = 0; i < n; ++i) {
     fluid_.v_half[i] = fluid_.v[i] + half * fluid_.a[i];
     fluid_.rho_half[i] = fluid_.rho[i] + half * fluid_.drho[i];
