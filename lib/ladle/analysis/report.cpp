@@ -16,6 +16,18 @@ namespace {
 const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
                           "#bcbd22", "#17becf"};
 
+/// The fill-fraction plot's frame (one run's report and the comparison share it).
+PlotSpec fill_fraction_plot(const std::string& id) {
+  PlotSpec p;
+  p.id = id;
+  p.title = "Fill fraction over time";
+  p.x_label = "time (s)";
+  p.y_label = "fill fraction";
+  p.y_min = 0.0;
+  p.y_max = 1.0;
+  return p;
+}
+
 std::string f(const char* spec, double v) {
   if (!std::isfinite(v)) return "&ndash;";
   char b[64];
@@ -119,13 +131,7 @@ std::string render_report_html(const RunAnalysis& r) {
   // Plots.
   o << "<h2>Fill fraction</h2>\n";
   {
-    PlotSpec p;
-    p.id = "plot-fill";
-    p.title = "Fill fraction over time";
-    p.x_label = "time (s)";
-    p.y_label = "fill fraction";
-    p.y_min = 0.0;
-    p.y_max = 1.0;
+    PlotSpec p = fill_fraction_plot("plot-fill");
     PlotSeries wet{"wet cells / cavity", {}, {}, kPalette[0], false};
     PlotSeries mass{"fluid mass / rho0 / cavity", {}, {}, kPalette[1], true};
     for (const auto& row2 : r.fill) {
@@ -280,13 +286,7 @@ std::string render_compare_html(const std::vector<RunAnalysis>& runs) {
       << f("%.3g", r.gate_excess()) << "</td></tr>\n";
   }
   o << "</table>\n";
-  PlotSpec p;
-  p.id = "plot-compare-fill";
-  p.title = "Fill fraction over time";
-  p.x_label = "time (s)";
-  p.y_label = "fill fraction";
-  p.y_min = 0.0;
-  p.y_max = 1.0;
+  PlotSpec p = fill_fraction_plot("plot-compare-fill");
   PlotSpec q;
   q.id = "plot-compare-pores";
   q.title = "Entrapped air volume over time";
