@@ -33,8 +33,9 @@ TEST_P(StillWaterTest, Tank3D) {
   w.t_end = 0.6;
   w.wall = GetParam();
   run(w);
-  // The 2 % target is met in 2D; in 3D the error falls with dx (4.4 % at 10 mm, 2.1 % at 5 mm,
-  // 16 particles deep): this bound catches regressions at the CI resolution.
+  // In 3D the error falls with dx (4.4 % at 10 mm, 2.1 % at 5 mm, 1.7 % at the 4 mm of
+  // scripts/validate): this bound catches regressions at the CI resolution. (The 2D tank meets
+  // 2 % here at 4 mm but not at scripts/validate's 2 mm, see docs/validation.md.)
   EXPECT_LT(w.worst_pressure_error, 0.03);
   EXPECT_LT(w.max_speed_ratio, 0.01);
   EXPECT_EQ(w.leaks, 0u);
