@@ -56,7 +56,8 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
       if (periodic) wrap_grid.wrap_displacement(d);
       const double r2 = d.squaredNorm();
       if (r2 >= support2) continue;
-      const double w = fluid.m[j] / fluid.rho[j] * kernel.w(std::sqrt(r2));
+      const double volume = fluid.inv_rho ? fluid.m[j] * fluid.inv_rho[j] : fluid.m[j] / fluid.rho[j];
+      const double w = volume * kernel.w(std::sqrt(r2));
       s.weight += w;
       s.p += fluid.p[j] * w;
       s.rho += fluid.rho[j] * w;

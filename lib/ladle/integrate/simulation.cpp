@@ -72,6 +72,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 struct Simulation::Impl {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   CellGrid fluid_grid, ghost_grid, wall_grid, inlet_grid;
+  // 3D: the fluid again, in support-size cells with a 3^3 stencil, for the ghosts' Shepard
+  // sums: 27 cells to walk instead of 125 for 1.7 times the candidates, 20 % less ghost time in
+  // the casting fill (in 2D, 9 cells against 25, no gain: the fluid grid serves).
+  CellGrid shepard_grid;
+  bool use_shepard_grid = false;
   // Inlet particles as a neighbour source: fixed density rho0, pressure 0, mass rho0 V.
   std::vector<Real> inlet_rho, inlet_p, inlet_m;
   std::vector<int> inlet_gate;  ///< gate of each inlet particle, in the inlet grid's order
@@ -219,6 +224,8 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
   for (CellGrid* g : {&impl_->fluid_grid, &impl_->ghost_grid, &impl_->inlet_grid})
     g->configure(lo, hi, cell, d, s.periodic_axis, 2);
   impl_->wall_grid.configure(lo, hi, std::max(cell, s.lj_r0), d, s.periodic_axis, 1);
+  impl_->use_shepard_grid = d == 3 && s.periodic_axis < 0;
+  if (impl_->use_shepard_grid) impl_->shepard_grid.configure(lo, hi, 2.0 * s.h, d, -1, 1);
 
   // Ghosts and walls never move: sort them by cell once so their sums read memory in order.
   {
@@ -302,7 +309,8 @@ size_t Simulation::memory_bytes() const {
        c(ghosts_.m) + c(ghosts_.strain) + c(ghosts_.active);
   b += c(walls_.x) + c(walls_.normal) + c(walls_.measure);
   b += c(inlet_.x) + c(inlet_.v) + c(inlet_.gate) + c(inlet_.layer);
-  for (const CellGrid* g : {&im.fluid_grid, &im.ghost_grid, &im.wall_grid, &im.inlet_grid}) b += g->memory_bytes();
+  for (const CellGrid* g : {&im.fluid_grid, &im.ghost_grid, &im.wall_grid, &im.inlet_grid, &im.shepard_grid})
+    b += g->memory_bytes();
   b += c(im.inlet_rho) + c(im.inlet_p) + c(im.inlet_m) + c(im.inlet_strain) + c(im.inlet_x) + c(im.inlet_v) +
        c(im.leaving);
   for (const auto* v : {&im.fluid_inv_rho, &im.fluid_p_rho2, &im.ghost_inv_rho, &im.ghost_p_rho2, &im.inlet_inv_rho,
@@ -496,11 +504,30 @@ void Simulation::step(Real dt_cap) {
 
   // 3. Type II ghosts from their detecting points, Eqs. (13)-(15).
   t0 = clock::now();
+  // 1/rho and p/rho^2 once per particle per step: the Shepard sums and the rate loop read them.
+  auto reciprocals = [](const std::vector<Real>& rho, const std::vector<Real>& p, std::vector<Real>& inv,
+                        std::vector<Real>& p_rho2) {
+    const size_t m = rho.size();
+    inv.resize(m);
+    p_rho2.resize(m);
+    for (size_t k = 0; k < m; ++k) {  // serial: a stream, not worth a synchronisation
+      inv[k] = 1.0 / rho[k];
+      p_rho2[k] = p[k] / (rho[k] * rho[k]);
+    }
+  };
+  reciprocals(fluid_.rho, fluid_.p, im.fluid_inv_rho, im.fluid_p_rho2);
   SphSource fluid_src{&im.fluid_grid, fluid_.x.data(), fluid_.v.data(), fluid_.rho.data(), fluid_.p.data(),
-                      fluid_.m.data(), fluid_.with_strain ? fluid_.strain.data() : nullptr, nullptr};
+                      fluid_.m.data(), fluid_.with_strain ? fluid_.strain.data() : nullptr, nullptr,
+                      im.fluid_inv_rho.data(), im.fluid_p_rho2.data()};
   GhostUpdateParameters gp{s.wall, s.ghost_pressure, s.gravity, 0.05};
+  SphSource shepard_src = fluid_src;
+  if (im.use_shepard_grid) {
+    im.shepard_grid.build(fluid_.x);
+    im.shepard_grid.mark_stencils_with_particles();
+    shepard_src.grid = &im.shepard_grid;
+  }
   auto ghost_pass = [&](const auto& kernel) {
-    update_ghosts(kernel, ghosts_, 0, ghosts_.size(), fluid_src, im.fluid_grid, im.eos, gp);
+    update_ghosts(kernel, ghosts_, 0, ghosts_.size(), shepard_src, im.fluid_grid, im.eos, gp);
   };
   CubicSpline cubic(s.h, d);
   WendlandC2 wendland(s.h, d);
@@ -516,17 +543,6 @@ void Simulation::step(Real dt_cap) {
 
   // 4. Rates: Eq. (6), strain rate, Eq. (7) with Eqs. (9), (10), (16).
   t0 = clock::now();
-  auto reciprocals = [](const std::vector<Real>& rho, const std::vector<Real>& p, std::vector<Real>& inv,
-                        std::vector<Real>& p_rho2) {
-    const size_t m = rho.size();
-    inv.resize(m);
-    p_rho2.resize(m);
-    for (size_t k = 0; k < m; ++k) {  // serial: a stream, not worth a synchronisation
-      inv[k] = 1.0 / rho[k];
-      p_rho2[k] = p[k] / (rho[k] * rho[k]);
-    }
-  };
-  reciprocals(fluid_.rho, fluid_.p, im.fluid_inv_rho, im.fluid_p_rho2);
   reciprocals(ghosts_.rho, ghosts_.p, im.ghost_inv_rho, im.ghost_p_rho2);
   reciprocals(im.inlet_rho, im.inlet_p, im.inlet_inv_rho, im.inlet_p_rho2);
   fluid_src.inv_rho = im.fluid_inv_rho.data();
