@@ -479,7 +479,6 @@ void Simulation::step(Real dt_cap) {
   im.fluid_grid.build(fluid_.x);
   fluid_.permute(im.fluid_grid.order());
   im.fluid_grid.set_identity_order();  // the permuted particles are in cell order: no second sort
-  im.fluid_grid.mark_stencils_with_particles();  // ghosts far from the fluid skip their sums
   // Inlet particles: positions follow from each gate's travelled distance (section 2.4).
   // As a source they are read in their grid's order.
   place_inlet_particles(gates_, time_, inlet_);
@@ -520,12 +519,12 @@ void Simulation::step(Real dt_cap) {
                       fluid_.m.data(), fluid_.with_strain ? fluid_.strain.data() : nullptr, nullptr,
                       im.fluid_inv_rho.data(), im.fluid_p_rho2.data()};
   GhostUpdateParameters gp{s.wall, s.ghost_pressure, s.gravity, 0.05};
+  // The grid the ghosts search, marked so that ghosts far from the fluid skip their sums.
+  CellGrid& shepard_grid = im.use_shepard_grid ? im.shepard_grid : im.fluid_grid;
+  if (im.use_shepard_grid) shepard_grid.build(fluid_.x);
+  shepard_grid.mark_stencils_with_particles();
   SphSource shepard_src = fluid_src;
-  if (im.use_shepard_grid) {
-    im.shepard_grid.build(fluid_.x);
-    im.shepard_grid.mark_stencils_with_particles();
-    shepard_src.grid = &im.shepard_grid;
-  }
+  shepard_src.grid = &shepard_grid;
   auto ghost_pass = [&](const auto& kernel) {
     update_ghosts(kernel, ghosts_, 0, ghosts_.size(), shepard_src, im.fluid_grid, im.eos, gp);
   };
@@ -545,8 +544,6 @@ void Simulation::step(Real dt_cap) {
   t0 = clock::now();
   reciprocals(ghosts_.rho, ghosts_.p, im.ghost_inv_rho, im.ghost_p_rho2);
   reciprocals(im.inlet_rho, im.inlet_p, im.inlet_inv_rho, im.inlet_p_rho2);
-  fluid_src.inv_rho = im.fluid_inv_rho.data();
-  fluid_src.p_rho2 = im.fluid_p_rho2.data();
   SphSource ghost_src{&im.ghost_grid, ghosts_.x.data(), ghosts_.v.data(), ghosts_.rho.data(), ghosts_.p.data(),
                       ghosts_.m.data(), ghosts_.strain.empty() ? nullptr : ghosts_.strain.data(), ghosts_.active.data(), im.ghost_inv_rho.data(),
                       im.ghost_p_rho2.data()};

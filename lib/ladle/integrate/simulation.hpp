@@ -83,7 +83,8 @@ class Simulation {
   /// so that a resumed run sums in the same order and repeats the uninterrupted one bit for
   /// bit: fluid arrays, inlet particles and each gate's progress, leaks, time, step, the last
   /// time step, the next particle id. Ghosts and walls come from the mesh (every ghost value
-  /// is recomputed each step before it is read); read_state checks their fingerprint and throws StateFileError when the mesh or the particle layout changed.
+  /// is recomputed each step before it is read); read_state checks their fingerprint and
+  /// throws StateFileError when the mesh or the particle layout changed.
   void write_state(StateWriter& out) const;
   void read_state(StateReader& in);
   /// FNV-1a of the fixed particles' positions (ghosts, walls) and the gates' front layers.
