@@ -23,10 +23,11 @@ struct RunResult {
   Real time = 0;
 };
 
-RunResult dam_break(int dimension, int threads, int steps, KernelChoice kernel = KernelChoice::CubicSpline) {
+RunResult dam_break(int dimension, int threads, int steps, KernelChoice kernel = KernelChoice::CubicSpline,
+                    double dx = 0.0) {
   test::BoxCase box;
   box.dimension = dimension;
-  box.dx = dimension == 3 ? 0.005 : 0.0025;
+  box.dx = dx > 0 ? dx : dimension == 3 ? 0.005 : 0.0025;
   const double depth = dimension == 3 ? 0.04 : 0.0;
   box.hi = Vec3(0.4, 0.2, depth);
   box.fluid_hi = dimension == 3 ? Vec3(0.15, 0.1, depth) : Vec3(0.2, 0.15, depth);
@@ -83,5 +84,15 @@ TEST(Threads, DamBreak3DAgreesWithOneAndTwoThreads) {
 
 TEST(Threads, WendlandDamBreak2DAgreesWithOneAndTwoThreads) {
   const RunResult one = dam_break(2, 1, 50, KernelChoice::WendlandC2), two = dam_break(2, 2, 50, KernelChoice::WendlandC2);
+  expect_close(one, two, 1e-12);
+}
+
+// Above kParallelStream fluid particles the reorder, predictor, corrector and kick run on two
+// threads too, on the split the rate loop balances (ThreadPartition): after the first step
+// the two threads' shares differ, and no result may depend on it.
+TEST(Threads, LargeDamBreak2DWithParallelStreamsAgrees) {
+  const RunResult one = dam_break(2, 1, 25, KernelChoice::WendlandC2, 0.0008),
+                  two = dam_break(2, 2, 25, KernelChoice::WendlandC2, 0.0008);
+  ASSERT_GT(one.x.size(), kParallelStream);
   expect_close(one, two, 1e-12);
 }

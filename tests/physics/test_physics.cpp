@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <array>
 #include <cmath>
@@ -173,10 +174,14 @@ void fused_matches_general() {
   std::vector<Vec3> a_general(n), a_fused(n), a_marked(n);
   density_rate_and_strain(k, t, 0, n, sources, drho_general.data(), nullptr, diffusion);
   acceleration(k, t, nullptr, 0, n, sources, &wall_grid, walls.data(), mp, a_general.data());
-  fused_rates<D, false>(k, t, 0, n, sources, &wall_grid, walls.data(), mp, diffusion, drho_fused.data(), a_fused.data());
+  ThreadPartition partition;
+  fused_rates<D, false>(k, t, 0, n, sources, &wall_grid, walls.data(), mp, diffusion, drho_fused.data(), a_fused.data(),
+                        partition);
   ghosts.grid.mark_stencils_with_particles();
   wall_grid.mark_stencils_with_particles();
-  fused_rates<D, false>(k, t, 0, n, sources, &wall_grid, walls.data(), mp, diffusion, drho_marked.data(), a_marked.data());
+  partition.rebalance(omp_get_max_threads());  // the second call runs on a rebalanced split
+  fused_rates<D, false>(k, t, 0, n, sources, &wall_grid, walls.data(), mp, diffusion, drho_marked.data(), a_marked.data(),
+                        partition);
   double a_scale = 0, drho_scale = 0;
   for (size_t i = 0; i < n; ++i) {
     a_scale = std::max(a_scale, a_general[i].norm());

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "ladle/boundary/ghost_update.hpp"
+#include "ladle/core/thread_partition.hpp"
 #include "ladle/core/error.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
 #include "ladle/kernels/wendland_c2.hpp"
@@ -65,6 +66,12 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+/// Inside a parallel region: body(i) for this thread's share of [0, n) in `partition`.
+template <class F>
+void for_share(const ThreadPartition& partition, size_t n, F&& body) {
+  const auto share = partition.range(n, omp_get_thread_num(), omp_get_num_threads());
+  for (size_t i = share.first; i < share.second; ++i) body(i);
+}
 }  // namespace
 
 /// Grids, scratch arrays and the cavity's signed distance: the parts of the state that are
@@ -92,6 +99,10 @@ struct Simulation::Impl {
   // Inlet particles reordered by their grid (identity order for the fused rate loop).
   std::vector<Vec3> inlet_x, inlet_v;
   std::vector<std::uint8_t> leaving;  ///< leak test flags, per fluid particle
+  ThreadPartition partition;  ///< the fluid's split among the threads, kept by every per-particle loop
+  /// Per fluid-grid cell: every point of the cell lies inside the cavity (signed distance > 0
+  /// with a margin), so a particle there needs no wall-contact test. Empty: test everywhere.
+  std::vector<std::uint8_t> deep_inside;
   // 1 / rho and p / rho^2 of each source, per step, for the fused rate loop.
   std::vector<Real> fluid_inv_rho, fluid_p_rho2, ghost_inv_rho, ghost_p_rho2, inlet_inv_rho, inlet_p_rho2;
 
@@ -264,6 +275,22 @@ Simulation::Simulation(SolverSettings settings, const PointCloud& mesh, const Im
     impl_->cavity = *cavity;
     impl_->sdf = impl_->cavity->find("signed_distance");
   }
+  if (impl_->sdf) {
+    // A (bi/tri)linear sample of a distance image changes by at most sqrt(d) per unit length,
+    // so a cell whose centre lies deeper than sqrt(d) half-diagonals (plus dx to spare) is
+    // inside everywhere. Most of the fluid is in such cells: the contact test of step 6 then
+    // costs a lookup, not a distance sample (8 % of a 2D dam break's step before).
+    const CellGrid& fg = impl_->fluid_grid;
+    impl_->deep_inside.assign(size_t(fg.n_cells()), 0);
+    for (int c = 0; c < fg.n_cells(); ++c) {
+      Vec3 lower, upper;
+      fg.cell_box(c, lower, upper);
+      if (d == 2) lower.z() = upper.z() = 0.5 * (lower.z() + upper.z());
+      const double half_diagonal = 0.5 * (upper - lower).norm();
+      const double depth = impl_->signed_distance(0.5 * (lower + upper), d);
+      impl_->deep_inside[size_t(c)] = depth > std::sqrt(double(d)) * half_diagonal + s.dx;
+    }
+  }
   time_ = s.start_time;
 }
 
@@ -426,7 +453,8 @@ template <class Kernel>
 struct StepKernels {
   static void rates(const Kernel& k, FluidParticles& f, GhostParticles& g, const std::array<SphSource, 3>& sources,
                     const CellGrid& fluid_grid, const CellGrid& wall_grid, const WallParticles& walls,
-                    const MomentumParameters& mp, bool need_strain, DensityDiffusion diffusion, int dimension) {
+                    const MomentumParameters& mp, bool need_strain, DensityDiffusion diffusion, int dimension,
+                    ThreadPartition& partition) {
     SphTargets ft{&fluid_grid, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr};
     // The fused loop shares one 1/(r^2 + eta^2) between the diffusion, Eq. (10) and Morris.
     auto close = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
@@ -436,7 +464,7 @@ struct StepKernels {
       auto run = [&](auto dim, auto per) {
         fused_rates<decltype(dim)::value, decltype(per)::value>(k, ft, 0, f.size(), sources, &wall_grid,
                                                                 walls.x.data(), mp, diffusion, f.drho.data(),
-                                                                f.a.data());
+                                                                f.a.data(), partition);
       };
       using T = std::true_type;
       using F = std::false_type;
@@ -469,8 +497,9 @@ void Simulation::step(Real dt_cap) {
 
   // 1. Sort the fluid by cell (counting sort) and reorder its arrays to match.
   auto t0 = clock::now();
+  im.partition.rebalance(omp_get_max_threads());  // from the last step's rate loop
   im.fluid_grid.build(fluid_.x);
-  fluid_.permute(im.fluid_grid.order());
+  fluid_.permute(im.fluid_grid.order(), &im.partition);
   im.fluid_grid.set_identity_order();  // the permuted particles are in cell order: no second sort
   times_.sort += seconds_since(t0);
 
@@ -478,12 +507,19 @@ void Simulation::step(Real dt_cap) {
   // Eq. (12) leapfrog (after the sort, so that v, rho and p need no reordering).
   t0 = clock::now();
   const double half_prev = 0.5 * dt_prev_;
-#pragma omp parallel for schedule(static) if (n > kParallelStream)
-  for (size_t i = 0; i < n; ++i) {
+  // 1/rho and p/rho^2 once per particle per step: the Shepard sums and the rate loop read them.
+  im.fluid_inv_rho.resize(n);
+  im.fluid_p_rho2.resize(n);
+#pragma omp parallel if (n > kParallelStream)
+  for_share(im.partition, n, [&](size_t i) {
     fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a[i];
-    fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho[i];
-    fluid_.p[i] = im.eos.pressure(fluid_.rho[i]);
-  }
+    const double rho = fluid_.rho_half[i] + half_prev * fluid_.drho[i];
+    const double p = im.eos.pressure(rho);
+    fluid_.rho[i] = rho;
+    fluid_.p[i] = p;
+    im.fluid_inv_rho[i] = 1.0 / rho;
+    im.fluid_p_rho2[i] = p / (rho * rho);
+  });
   times_.predict += seconds_since(t0);
 
   t0 = clock::now();
@@ -511,7 +547,7 @@ void Simulation::step(Real dt_cap) {
 
   // 3. Type II ghosts from their detecting points, Eqs. (13)-(15).
   t0 = clock::now();
-  // 1/rho and p/rho^2 once per particle per step: the Shepard sums and the rate loop read them.
+  // The same reciprocals of the ghosts and inlet particles (the fluid's came with the predictor).
   auto reciprocals = [](const std::vector<Real>& rho, const std::vector<Real>& p, std::vector<Real>& inv,
                         std::vector<Real>& p_rho2) {
     const size_t m = rho.size();
@@ -522,7 +558,6 @@ void Simulation::step(Real dt_cap) {
       p_rho2[k] = p[k] / (rho[k] * rho[k]);
     }
   };
-  reciprocals(fluid_.rho, fluid_.p, im.fluid_inv_rho, im.fluid_p_rho2);
   SphSource fluid_src{&im.fluid_grid, fluid_.x.data(), fluid_.v.data(), fluid_.rho.data(), fluid_.p.data(),
                       fluid_.m.data(), fluid_.with_strain ? fluid_.strain.data() : nullptr, nullptr,
                       im.fluid_inv_rho.data(), im.fluid_p_rho2.data()};
@@ -574,18 +609,18 @@ void Simulation::step(Real dt_cap) {
                                    s.rho0 * s.gravity / (s.sound_speed * s.sound_speed)};
   if (s.kernel == KernelChoice::CubicSpline)
     StepKernels<CubicSpline>::rates(cubic, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp, need_strain,
-                                    diffusion, d);
+                                    diffusion, d, im.partition);
   else
     StepKernels<WendlandC2>::rates(wendland, fluid_, ghosts_, sources, im.fluid_grid, im.wall_grid, walls_, mp,
-                                   need_strain, diffusion, d);
+                                   need_strain, diffusion, d, im.partition);
   times_.rates += seconds_since(t0);
 
   // 5. Corrector for time n, diagnostics, time step, kick and drift.
   t0 = clock::now();
   double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
   long bad = -1;
-#pragma omp parallel for schedule(static) if (n > kParallelStream) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
-  for (size_t i = 0; i < n; ++i) {
+#pragma omp parallel if (n > kParallelStream) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
+  for_share(im.partition, n, [&](size_t i) {
     fluid_.v[i] = fluid_.v_half[i] + half_prev * fluid_.a[i];
     fluid_.rho[i] = fluid_.rho_half[i] + half_prev * fluid_.drho[i];
     const double v2 = fluid_.v[i].squaredNorm();
@@ -597,7 +632,7 @@ void Simulation::step(Real dt_cap) {
 #pragma omp critical
       bad = long(i);
     }
-  }
+  });
   diag_.kinetic_energy = ke;
   diag_.max_speed = std::sqrt(vmax2);
   diag_.max_density_deviation = dev;
@@ -639,13 +674,58 @@ void Simulation::step(Real dt_cap) {
 
   const double dt = dt_;
   const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static) if (n > kParallelStream)
-  for (size_t i = 0; i < n; ++i) {
+  // Wall contact and leaks, by the cavity's signed distance (positive inside). The composite
+  // wall keeps fluid off the surface, but it has a trap: a particle that reaches the site of a
+  // Type II ghost (dx/2 inside the wall, on the continued lattice) feels no force from it,
+  // grad W(0) = 0, and the ghosts around it balance; the Lennard-Jones layer (r0 = dx/4 at a
+  // dx/2 spacing) leaves gaps at the midpoints. So a particle whose centre crossed the surface
+  // by less than dx is put back at r0 inside the cavity along the distance's gradient, and its
+  // velocity into the wall is removed (a "wall contact", counted). One that went beyond dx
+  // (through a gap, or a wall thinner than the ghost layers) is a leak: removed and recorded,
+  // never lost silently. The test runs with the drift, in the same pass; the removals (rare)
+  // follow serially, after the particles the gates release have had the same test.
+  const double leak_depth = -s.dx;
+  const double put_back = s.lj_r0;
+  const double probe = 0.25 * s.dx;  // the distance image is at dx/2: central differences over it
+  const CellGrid& fg = im.fluid_grid;
+  auto wall_contact = [&](size_t i) -> int {
+    Vec3& x = fluid_.x[i];
+    bool out = false;
+    for (int a = 0; a < d; ++a)
+      if (a != s.periodic_axis && (x[a] < im.lo[a] || x[a] > im.hi[a])) out = true;
+    im.leaving[i] = out;
+    if (out || (!im.deep_inside.empty() && im.deep_inside[size_t(fg.cell_of(x))])) return 0;
+    const double dist = im.signed_distance(x, d);
+    if (dist < leak_depth) {
+      im.leaving[i] = 1;
+      return 0;
+    }
+    if (dist >= 0.0) return 0;
+    Vec3 grad = Vec3::Zero();
+    for (int a = 0; a < d; ++a) {
+      Vec3 e = Vec3::Zero();
+      e[a] = probe;
+      grad[a] = im.signed_distance(x + e, d) - im.signed_distance(x - e, d);
+    }
+    if (!(grad.norm() > 0) || !std::isfinite(grad.norm())) return 0;  // no direction: leave it to the wall forces
+    const Vec3 normal = grad.normalized();
+    x += (put_back - dist) * normal;
+    const double vn = fluid_.v_half[i].dot(normal);
+    if (vn < 0) fluid_.v_half[i] -= vn * normal;
+    const double vn_now = fluid_.v[i].dot(normal);
+    if (vn_now < 0) fluid_.v[i] -= vn_now * normal;
+    return 1;
+  };
+  im.leaving.resize(n);
+  long long contacts = 0;
+#pragma omp parallel if (n > kParallelStream) reduction(+ : contacts)
+  for_share(im.partition, n, [&](size_t i) {
     fluid_.v_half[i] = fluid_.v[i] + half * fluid_.a[i];
     fluid_.rho_half[i] = fluid_.rho[i] + half * fluid_.drho[i];
     fluid_.x[i] += dt * fluid_.v_half[i];
-    im.fluid_grid.wrap_position(fluid_.x[i]);
-  }
+    fg.wrap_position(fluid_.x[i]);
+    contacts += wall_contact(i);
+  });
   dt_prev_ = dt;
   time_ += dt;
   ++steps_;
@@ -657,46 +737,9 @@ void Simulation::step(Real dt_cap) {
     advance_gate(gate, time_ - dt, dt, [&](const Vec3& x, const Vec3& vel) {
       fluid_.push(x, vel, s.rho0, s.rho0 * volume, next_id_++);
     });
-  // Wall contact and leaks, by the cavity's signed distance (positive inside). The composite
-  // wall keeps fluid off the surface, but it has a trap: a particle that reaches the site of a
-  // Type II ghost (dx/2 inside the wall, on the continued lattice) feels no force from it,
-  // grad W(0) = 0, and the ghosts around it balance; the Lennard-Jones layer (r0 = dx/4 at a
-  // dx/2 spacing) leaves gaps at the midpoints. So a particle whose centre crossed the surface
-  // by less than dx is put back at r0 inside the cavity along the distance's gradient, and its
-  // velocity into the wall is removed (a "wall contact", counted). One that went beyond dx
-  // (through a gap, or a wall thinner than the ghost layers) is a leak: removed and recorded,
-  // never lost silently. The test runs in parallel; the removals (rare) follow serially.
-  const double leak_depth = -s.dx;
-  const double put_back = s.lj_r0;
-  const double probe = 0.25 * s.dx;  // the distance image is at dx/2: central differences over it
   const size_t nl = fluid_.size();
   im.leaving.resize(nl);
-  long long contacts = 0;
-#pragma omp parallel for schedule(static) if (nl > 4096) reduction(+ : contacts)
-  for (size_t i = 0; i < nl; ++i) {
-    Vec3& x = fluid_.x[i];
-    bool out = false;
-    for (int a = 0; a < d; ++a)
-      if (a != s.periodic_axis && (x[a] < im.lo[a] || x[a] > im.hi[a])) out = true;
-    const double dist = out ? 0.0 : im.signed_distance(x, d);
-    if (!out && dist < leak_depth) out = true;
-    im.leaving[i] = out;
-    if (out || dist >= 0.0) continue;
-    Vec3 grad = Vec3::Zero();
-    for (int a = 0; a < d; ++a) {
-      Vec3 e = Vec3::Zero();
-      e[a] = probe;
-      grad[a] = im.signed_distance(x + e, d) - im.signed_distance(x - e, d);
-    }
-    if (!(grad.norm() > 0) || !std::isfinite(grad.norm())) continue;  // no direction: leave it to the wall forces
-    const Vec3 n = grad.normalized();
-    x += (put_back - dist) * n;
-    const double vn = fluid_.v_half[i].dot(n);
-    if (vn < 0) fluid_.v_half[i] -= vn * n;
-    const double vn_now = fluid_.v[i].dot(n);
-    if (vn_now < 0) fluid_.v[i] -= vn_now * n;
-    ++contacts;
-  }
+  for (size_t i = n; i < nl; ++i) contacts += wall_contact(i);
   wall_contacts_ += contacts;
   for (size_t i = nl; i-- > 0;) {
     if (!im.leaving[i]) continue;

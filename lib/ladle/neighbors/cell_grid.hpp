@@ -29,13 +29,14 @@ class CellGrid {
   /// clamped into the border cells (they still find their neighbours).
   void build(const std::vector<Vec3>& positions);
 
-  // Inline: called per target and source in every neighbour loop (8 % of a 2D fill's time
-  // as an out-of-line call).
-  int cell_of(const Vec3& p) const {
+  // Inline, forced: called per target and source in every neighbour loop (8 % of a 2D fill's
+  // time as an out-of-line call; GCC stopped inlining it into the rate loop once the solver
+  // had one more caller, and the 2D benchmark's rates took 15 % longer).
+  [[gnu::always_inline]] int cell_of(const Vec3& p) const {
     const auto c = coords_of(p);
     return cell_index(c[0], c[1], c[2]);
   }
-  std::array<int, 3> coords_of(const Vec3& p) const {
+  [[gnu::always_inline]] std::array<int, 3> coords_of(const Vec3& p) const {
     std::array<int, 3> c{0, 0, 0};
     for (int a = 0; a < dimension_; ++a) {
       const size_t ua = static_cast<size_t>(a);
@@ -71,6 +72,17 @@ class CellGrid {
            mark_scratch_.capacity();
   }
   double cell_size() const { return cell_size_; }
+  /// The lower and upper corner of cell `cell` (a periodic axis's cells fill its period; in 2D
+  /// the z extent is that of the configured box).
+  void cell_box(int cell, Vec3& lower, Vec3& upper) const {
+    const int c[3] = {cell % dims_[0], (cell / dims_[0]) % dims_[1], cell / (dims_[0] * dims_[1])};
+    lower = upper = lo_;
+    for (int a = 0; a < dimension_; ++a) {
+      const double size = a == periodic_axis_ ? period_ / dims_[static_cast<size_t>(a)] : cell_size_;
+      lower[a] = lo_[a] + c[a] * size;
+      upper[a] = lower[a] + size;
+    }
+  }
   int periodic_axis() const { return periodic_axis_; }
   double period() const { return period_; }
 

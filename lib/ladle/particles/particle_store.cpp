@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "ladle/particles/particle_store.hpp"
 
+#include <omp.h>
+
 namespace ladle {
 namespace {
 template <class T, class S>
-void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order, S& scratch) {
+void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order, S& scratch,
+           const ThreadPartition& partition) {
   // Called by every thread of the enclosing parallel region (or by one, outside one): one
-  // resizes, all gather a share, one swaps; the barriers of single and for keep them in step.
+  // resizes, all gather their share, one swaps; the barriers keep them in step.
 #pragma omp single
   scratch.resize(field.size());
-  const size_t n = order.size();
-#pragma omp for schedule(static)
-  for (size_t k = 0; k < n; ++k) scratch[k] = field[order[k]];
+  const auto share = partition.range(order.size(), omp_get_thread_num(), omp_get_num_threads());
+  for (size_t k = share.first; k < share.second; ++k) scratch[k] = field[order[k]];
+#pragma omp barrier
 #pragma omp single
   field.swap(scratch);
 }
@@ -79,7 +82,9 @@ void FluidParticles::swap_remove(size_t i) {
   remove_at(id, i);
 }
 
-void FluidParticles::permute(const std::vector<std::uint32_t>& order) {
+void FluidParticles::permute(const std::vector<std::uint32_t>& order, const ThreadPartition* partition) {
+  const ThreadPartition equal_shares;
+  const ThreadPartition& split = partition ? *partition : equal_shares;
   // The sort runs between the kick-drift and the predictor: the predictor reads x, v_half,
   // rho_half and the last step's a and drho, and recomputes v, rho and p, so those three (and
   // the strain, a rate) are not carried through the reorder.
@@ -89,13 +94,13 @@ void FluidParticles::permute(const std::vector<std::uint32_t>& order) {
   // serial permute was 3 % of one thread's step and the largest part that did not scale.
 #pragma omp parallel if (order.size() > kParallelStream)
   {
-    apply(x, order, scratch_vec_);
-    apply(v_half, order, scratch_vec_);
-    apply(a, order, scratch_vec_);
-    apply(rho_half, order, scratch_real_);
-    apply(drho, order, scratch_real_);
-    apply(m, order, scratch_real_);
-    apply(id, order, scratch_id_);
+    apply(x, order, scratch_vec_, split);
+    apply(v_half, order, scratch_vec_, split);
+    apply(a, order, scratch_vec_, split);
+    apply(rho_half, order, scratch_real_, split);
+    apply(drho, order, scratch_real_, split);
+    apply(m, order, scratch_real_, split);
+    apply(id, order, scratch_id_, split);
   }
 }
 

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ladle/core/thread_partition.hpp"
 #include "ladle/core/types.hpp"
 
 namespace ladle {
@@ -47,8 +48,9 @@ struct FluidParticles {
   void swap_remove(size_t i);
   /// Reorders the fields the next step reads: new[k] = old[order[k]]. v, rho and p (which the
   /// predictor recomputes right after the sort) and strain (a rate, recomputed before use) are
-  /// left stale. No allocation once the scratch has grown.
-  void permute(const std::vector<std::uint32_t>& order);
+  /// left stale. No allocation once the scratch has grown. With a partition, each thread
+  /// writes its share of it (the share its next loops read); without, equal shares.
+  void permute(const std::vector<std::uint32_t>& order, const ThreadPartition* partition = nullptr);
 
  private:
   std::vector<Vec3> scratch_vec_;

@@ -13,10 +13,14 @@
 /// acceleration  Eq. (7): pressure, Monaghan artificial viscosity (Eqs. (9)-(10)), laminar
 ///   viscosity (strain-rate form, or Morris et al. 1997 as an option), gravity, and the Type I
 ///   Lennard-Jones repulsion, Eq. (16).
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
+#include "ladle/core/thread_partition.hpp"
 #include "ladle/integrate/solver_settings.hpp"
 #include "ladle/io/case_config.hpp"
 #include "ladle/neighbors/sph_source.hpp"
@@ -192,10 +196,12 @@ struct PackedPairs {
 /// per source, their fields packed into one PackedPairs (padded to whole SIMD vectors with
 /// massless pairs), then one SIMD loop runs the physics on all of them.
 /// D is the dimension (the z components are skipped in 2D), Periodic selects the minimum image.
+/// Targets are split among the threads by `partition`, which records the threads' times.
 template <int D, bool Periodic, class Kernel, size_t NS>
 void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
                  const std::array<SphSource, NS>& sources, const CellGrid* wall_grid, const Vec3* wall_x,
-                 const MomentumParameters& mp, DensityDiffusion diffusion, Real* drho_out, Vec3* a_out) {
+                 const MomentumParameters& mp, DensityDiffusion diffusion, Real* drho_out, Vec3* a_out,
+                 ThreadPartition& partition) {
   constexpr size_t kLanes = 8;  // one AVX-512 vector of doubles; a multiple of narrower ones
   const double support2 = kernel.support() * kernel.support();
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
@@ -230,10 +236,16 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       shares_cells[k] = sources[k].grid->same_cells(*first_grid);
     }
     const bool wall_shares_cells = first_grid && wall_grid && wall_grid->same_cells(*first_grid);
-    // Dynamic chunks: on a shared machine a descheduled thread's share is taken by the other.
-    // Each target's sums run in a fixed order whatever thread does them.
-#pragma omp for schedule(dynamic, 256)
-    for (size_t i = begin; i < end; ++i) {
+    // Each thread takes its contiguous share of the targets (the solver's other loops keep
+    // the same split, so they read what this thread wrote) and reports its time, from which
+    // the partition balances the next step. Each target's sums run in a fixed order whatever
+    // thread does them.
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+#pragma omp single
+    partition.start_timing(team);
+    const auto share = partition.range(end - begin, thread, team);
+    const double start = omp_get_wtime();
+    for (size_t i = begin + share.first; i < begin + share.second; ++i) {
       const double xi0 = t.x[i][0], xi1 = t.x[i][1], xi2 = t.x[i][2];
       const double vi0 = t.v[i][0], vi1 = t.v[i][1], vi2 = t.v[i][2];
       const double rhoi = t.rho[i];
@@ -364,6 +376,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       drho_out[i] = drho + diffusion.coefficient * diffuse;
       a_out[i] = Vec3(mp.gravity[0] + acc0, mp.gravity[1] + acc1, mp.gravity[2] + acc2);
     }
+    partition.record(thread, team, omp_get_wtime() - start);
   }
 }
 

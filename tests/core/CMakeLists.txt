@@ -1,0 +1,1 @@
+ladle_test(core SOURCES test_thread_partition.cpp)
