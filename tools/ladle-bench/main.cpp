@@ -3,12 +3,14 @@
 // for 1 and 2 threads, with the per-phase split, neighbour statistics and memory per particle.
 //
 //   ladle-bench                 # all cases
-//   ladle-bench 3d-1.73 2d-1.41 # selected cases; --steps N overrides the step count
+//   ladle-bench 3d-1.73 2d-1.41 # selected cases; --steps N overrides the step count,
+//                               # --repeat N the runs per thread count (default 3, median)
 //
 // The figures are printed; nothing fails on time.
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -134,48 +136,74 @@ double peak_rss_bytes() {
   return double(u.ru_maxrss) * 1024.0;
 }
 
-void run_case(const BenchCase& c, int steps_override) {
+/// One timed run: `steps` steps after an untimed first one.
+struct Timing {
+  double wall = 0, cpu = 0;
+  Simulation::PhaseTimes phases;
+  size_t fluid = 0, total = 0;
+};
+
+Timing time_run(const Built& b, int threads, int steps, bool print_statistics) {
+  omp_set_num_threads(threads);
+  Simulation sim(b.settings, b.mesh, &b.cavity);
+  sim.step();  // first step: first-touch of scratch, not timed
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
+  for (int k = 0; k < steps; ++k) sim.step();
+  Timing t;
+  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.cpu = cpu_seconds() - c0;
+  t.phases = sim.phase_times();
+  const size_t nf = sim.fluid().size(), ng = sim.ghosts().size(), nw = sim.walls().size();
+  t.fluid = nf;
+  t.total = nf + ng + nw;
+  if (print_statistics) {
+    double real = 0, cand = 0;
+    pair_statistics(sim, real, cand);
+    std::printf("particles: %zu (fluid %zu, ghost %zu, wall %zu)\n", t.total, nf, ng, nw);
+    std::printf("pairs per step: real %.4g (%.1f per fluid particle), candidates tested %.4g (%.2f per real pair)\n",
+                real, real / double(nf), cand, cand / real);
+    std::printf("memory: solver %.0f B/particle (particle arrays %.0f, grids and scratch included); peak RSS %.0f "
+                "B/particle (whole process: the mesh and cavity image of the setup included)\n",
+                double(sim.memory_bytes()) / double(t.total), particle_bytes(sim) / double(t.total),
+                peak_rss_bytes() / double(t.total));
+  }
+  return t;
+}
+
+void run_case(const BenchCase& c, int steps_override, int repeat) {
   const int steps = steps_override > 0 ? steps_override : c.steps;
   Built b = build_case(c);
-  std::printf("\n== %s: %dD dam break, %s, h = %.2f dx, %d steps ==\n", c.name.c_str(), c.dimension,
-              c.kernel == KernelChoice::CubicSpline ? "cubic spline" : "Wendland C2", c.h_ratio, steps);
+  std::printf("\n== %s: %dD dam break, %s, h = %.2f dx, %d steps, median of %d alternating runs ==\n", c.name.c_str(),
+              c.dimension, c.kernel == KernelChoice::CubicSpline ? "cubic spline" : "Wendland C2", c.h_ratio, steps,
+              repeat);
+  // 1 and 2 threads alternate, so that a slow spell of the (shared, virtual) machine falls on
+  // both; the median run of each is reported, as the anchor's median of three.
+  std::vector<Timing> runs[3];
+  for (int r = 0; r < repeat; ++r)
+    for (int threads : {1, 2}) runs[threads].push_back(time_run(b, threads, steps, r == 0 && threads == 1));
   double rate[3] = {0, 0, 0};
   for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    Simulation sim(b.settings, b.mesh, &b.cavity);
-    sim.step();  // first step: first-touch of scratch, not timed
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpu_seconds();
-    for (int k = 0; k < steps; ++k) sim.step();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = cpu_seconds() - c0;
-    const size_t nf = sim.fluid().size(), ng = sim.ghosts().size(), nw = sim.walls().size();
-    const size_t total = nf + ng + nw;
-    rate[threads] = double(total) * steps / wall;
-    if (threads == 1) {
-      double real = 0, cand = 0;
-      pair_statistics(sim, real, cand);
-      std::printf("particles: %zu (fluid %zu, ghost %zu, wall %zu)\n", total, nf, ng, nw);
-      std::printf("pairs per step: real %.4g (%.1f per fluid particle), candidates tested %.4g (%.2f per real pair)\n",
-                  real, real / double(nf), cand, cand / real);
-      std::printf("memory: solver %.0f B/particle (particle arrays %.0f, grids and scratch included); peak RSS %.0f "
-                  "B/particle (whole process: the mesh and cavity image of the setup included)\n",
-                  double(sim.memory_bytes()) / double(total), particle_bytes(sim) / double(total),
-                  peak_rss_bytes() / double(total));
-    }
-    const auto& t = sim.phase_times();
-    const double sum = t.predict + t.sort + t.ghosts + t.rates + t.integrate + t.inlet;
+    auto& v = runs[threads];
+    std::sort(v.begin(), v.end(), [](const Timing& a, const Timing& b) { return a.wall < b.wall; });
+    const Timing& t = v[v.size() / 2];
+    rate[threads] = double(t.total) * steps / t.wall;
+    const auto& ph = t.phases;
+    const double sum = ph.predict + ph.sort + ph.ghosts + ph.rates + ph.integrate + ph.inlet;
+    std::string walls;
+    for (const Timing& x : v) walls += (walls.empty() ? "" : " ") + std::to_string(x.wall).substr(0, 5);
     // On a shared machine the wall time includes time the cores gave to other work; the CPU
     // time (all threads, OpenMP spin-waits included) gives the per-core rate that the
     // machine's own load does not dilute.
-    std::printf("%d thread%s: %.3f s wall, %.3f s CPU; %.4g particle-steps/s (fluid only %.4g); per CPU-second %.4g; "
-                "phases %%: predict %.1f sort %.1f ghosts %.1f rates %.1f integrate %.1f inlet %.1f\n",
-                threads, threads > 1 ? "s" : " ", wall, cpu, rate[threads], double(nf) * steps / wall,
-                double(total) * steps / cpu,
-                100 * t.predict / sum, 100 * t.sort / sum, 100 * t.ghosts / sum, 100 * t.rates / sum,
-                100 * t.integrate / sum, 100 * t.inlet / sum);
+    std::printf("%d thread%s: %.3f s wall (runs: %s), %.3f s CPU; %.4g particle-steps/s (fluid only %.4g); "
+                "per CPU-second %.4g; phases %%: predict %.1f sort %.1f ghosts %.1f rates %.1f integrate %.1f "
+                "inlet %.1f\n",
+                threads, threads > 1 ? "s" : " ", t.wall, walls.c_str(), t.cpu, rate[threads],
+                double(t.fluid) * steps / t.wall, double(t.total) * steps / t.cpu, 100 * ph.predict / sum,
+                100 * ph.sort / sum, 100 * ph.ghosts / sum, 100 * ph.rates / sum, 100 * ph.integrate / sum,
+                100 * ph.inlet / sum);
   }
-  std::printf("speed-up 2 threads / 1: %.2f\n", rate[2] / rate[1]);
+  std::printf("speed-up 2 threads / 1: %.2f (medians)\n", rate[2] / rate[1]);
 }
 
 }  // namespace
@@ -188,9 +216,10 @@ int main(int argc, char** argv) {
       {"2d-1.30", 2, KernelChoice::WendlandC2, 1.30, 60},
   };
   std::vector<std::string> wanted;
-  int steps = 0;
+  int steps = 0, repeat = 3;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--list")) { for (auto& c : cases) std::printf("%s\n", c.name.c_str()); return 0; }
     else wanted.emplace_back(argv[i]);
   }
@@ -198,7 +227,7 @@ int main(int argc, char** argv) {
   for (const auto& c : cases) {
     bool run = wanted.empty();
     for (auto& w : wanted) run = run || w == c.name;
-    if (run) run_case(c, steps);
+    if (run) run_case(c, steps, repeat);
   }
   return 0;
 }

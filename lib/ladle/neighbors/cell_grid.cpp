@@ -98,6 +98,9 @@ void CellGrid::build(const std::vector<Vec3>& positions) {
   near_particles_.clear();
   const size_t n = positions.size();
   const size_t nc = static_cast<size_t>(n_cells());
+  // An empty set again (the inlet grid of a run without gates, every step): the starts are
+  // still all zero, and clearing them would cost a pass over every cell of the mold's box.
+  if (n == 0 && order_.empty() && start_.size() == nc + 1 && start_[nc] == 0) return;
   cell_of_particle_.resize(n);
   start_.assign(nc + 1, 0);
   // The cell of each particle in parallel (large sets only, as the permute), the counts and

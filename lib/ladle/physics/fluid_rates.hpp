@@ -221,10 +221,11 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
   };
 #pragma omp parallel if (end - begin > 512)  // a few microseconds per target: worth two threads early
   {
-    std::vector<std::uint32_t> nb;  // per thread, reused by all its targets
-    nb.reserve(1024);
-    PackedPairs pk;
-    pk.reserve_pairs(1024);
+    // Per thread, reused by all its targets and kept from step to step (no allocation per step).
+    thread_local std::vector<std::uint32_t> nb;
+    thread_local PackedPairs pk;
+    if (nb.size() < 1024) nb.resize(1024);
+    if (pk.capacity() < 1024) pk.reserve_pairs(1024);
     // Grids that share the first source's cells take the target's cell from it (computed once
     // per target); their stencil marks, where kept (the static ghost and wall grids), skip a
     // stencil with no particle in it.
