@@ -2,6 +2,7 @@
 // The cell-linked list finds exactly the pairs a brute-force search finds, in 2D, 3D and with
 // a periodic axis.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 #include <set>
@@ -54,6 +55,52 @@ TEST(CellGrid, CountingSortIsCellOrdered) {
   grid.build(x);
   EXPECT_EQ(grid.order(), (std::vector<uint32_t>{1, 3, 2, 0}));
   EXPECT_EQ(grid.cell_end(0) - grid.cell_begin(0), 2u);
+}
+
+// Above kParallelStream points the counting sort runs on the thread count's cell ranges; it
+// must give the serial sort's order and starts (stable: a cell's particles by index) for
+// unsorted points, for points sorted by cell (the fluid after a step) and with empty cells.
+TEST(CellGrid, ParallelCountingSortIsTheSerialOne) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const size_t n = kParallelStream + 12345;
+  std::vector<Vec3> x(n);
+  // Points in the left 60 % of the box only, so that many cells (and a whole range) are empty.
+  for (auto& p : x) p = Vec3(0.6 * u(rng), u(rng), 0.0);
+  auto sort_with = [&](int threads, const std::vector<Vec3>& points) {
+    CellGrid grid;
+    grid.configure(Vec3(0, 0, -0.01), Vec3(1, 1, 0.01), 0.01, 2);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    grid.build(points);
+    grid.build(points);  // again on the same grid: no state left from the first build
+    omp_set_num_threads(saved);
+    std::vector<std::uint32_t> starts;
+    for (int c = 0; c <= grid.n_cells(); ++c) starts.push_back(c < grid.n_cells() ? grid.cell_begin(c) : grid.cell_end(c - 1));
+    return std::make_pair(grid.order(), starts);
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto one = sort_with(1, x);
+    for (int threads : {2, 3}) {
+      const auto many = sort_with(threads, x);
+      EXPECT_EQ(many.first, one.first) << threads << " threads, pass " << pass;
+      EXPECT_EQ(many.second, one.second) << threads << " threads, pass " << pass;
+    }
+    // The order is stable and by cell.
+    CellGrid grid;
+    grid.configure(Vec3(0, 0, -0.01), Vec3(1, 1, 0.01), 0.01, 2);
+    for (int c = 0; c < grid.n_cells(); ++c)
+      for (std::uint32_t k = one.second[size_t(c)]; k < one.second[size_t(c) + 1]; ++k) {
+        ASSERT_EQ(grid.cell_of(x[one.first[k]]), c);
+        if (k > one.second[size_t(c)]) {
+          ASSERT_LT(one.first[k - 1], one.first[k]);
+        }
+      }
+    // Second pass: the points in cell order, as the fluid is after a step's permute.
+    std::vector<Vec3> sorted(n);
+    for (size_t k = 0; k < n; ++k) sorted[k] = x[one.first[k]];
+    x.swap(sorted);
+  }
 }
 
 // A unit box of 0.1 cells holding `count` random points.

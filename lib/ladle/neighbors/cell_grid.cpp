@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ladle/neighbors/cell_grid.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -102,21 +104,59 @@ void CellGrid::build(const std::vector<Vec3>& positions) {
   // still all zero, and clearing them would cost a pass over every cell of the mold's box.
   if (n == 0 && order_.empty() && start_.size() == nc + 1 && start_[nc] == 0) return;
   cell_of_particle_.resize(n);
-  start_.assign(nc + 1, 0);
-  // The cell of each particle in parallel (large sets only, as the permute), the counts and
-  // the scatter serially (they write shared counters).
-#pragma omp parallel for schedule(static) if (n > kParallelStream)
-  for (size_t i = 0; i < n; ++i) cell_of_particle_[i] = cell_of(positions[i]);
-  for (size_t i = 0; i < n; ++i) ++start_[static_cast<size_t>(cell_of_particle_[i]) + 1];
-  for (size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
+  start_.resize(nc + 1);
   order_.resize(n);
+  // A stable counting sort, in parallel for large sets: each thread owns a contiguous range of
+  // cells and sorts the particles that fall in it. Every thread reads all the particles' cells
+  // (a sequential pass) but writes only its own cells' starts and its own slots of the order,
+  // so the result is the serial sort's whatever the thread count. The cell ranges follow the
+  // particles' cells at equal steps through the index range: the fluid was sorted by the last
+  // step, so its threads get about equal numbers of particles.
   // The cell starts serve as the insertion cursors (no second per-cell array: 4 bytes a cell
-  // per grid, and a solver has four grids over the whole mold); afterwards start_[c] holds the
-  // end of cell c, the start of c + 1, so one shift puts the starts back.
-  for (size_t i = 0; i < n; ++i)
-    order_[start_[static_cast<size_t>(cell_of_particle_[i])]++] = static_cast<std::uint32_t>(i);
-  for (size_t c = nc; c-- > 1;) start_[c] = start_[c - 1];
+  // per grid, and a solver has four grids over the whole mold); after the scatter start_[c]
+  // holds the end of cell c, and a shift within each range puts the starts back.
+  const int* cells = nullptr;
+#pragma omp parallel if (n > kParallelStream)
+  {
+    const int team = omp_get_num_threads(), thread = omp_get_thread_num();
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < n; ++i) cell_of_particle_[i] = cell_of(positions[i]);
+#pragma omp single
+    {
+      cells = cell_of_particle_.data();
+      range_first_cell_.assign(size_t(team) + 1, 0);
+      range_total_.assign(size_t(team) + 1, 0);
+      range_first_cell_[size_t(team)] = nc;
+      size_t lowest = 0;  // ranges must not go backwards where the particles are unsorted
+      for (int t = 1; t < team; ++t) {
+        const size_t sample = n * size_t(t) / size_t(team);
+        lowest = std::max(lowest, sample < n ? size_t(cells[sample]) : nc);
+        range_first_cell_[size_t(t)] = lowest;
+      }
+    }  // barrier
+    const size_t c0 = range_first_cell_[size_t(thread)], c1 = range_first_cell_[size_t(thread) + 1];
+    const auto in_range = [&](int c) { return size_t(c) >= c0 && size_t(c) < c1; };
+    // Counts of cell c in start_[c + 1], then prefix sums local to the range.
+    for (size_t c = c0; c < c1; ++c) start_[c + 1] = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (in_range(cells[i])) ++start_[static_cast<size_t>(cells[i]) + 1];
+    for (size_t c = c0 + 1; c < c1; ++c) start_[c + 1] += start_[c];
+    range_total_[size_t(thread) + 1] = c1 > c0 ? start_[c1] : 0;
+#pragma omp barrier
+    std::uint32_t offset = 0;
+    for (int t = 0; t < thread; ++t) offset += range_total_[size_t(t) + 1];
+    // Each thread writes the starts (c0, c1]; start_[c0], the range's first cursor, is the end
+    // of the last non-empty range before it (the same value, offset), or start_[0].
+    for (size_t c = c0; c < c1; ++c) start_[c + 1] += offset;
+    if (thread == 0) start_[0] = 0;
+#pragma omp barrier
+    for (size_t i = 0; i < n; ++i)
+      if (in_range(cells[i])) order_[start_[static_cast<size_t>(cells[i])]++] = static_cast<std::uint32_t>(i);
+    for (size_t c = c1; c-- > c0 + 1;) start_[c] = start_[c - 1];
+    if (c1 > c0) start_[c0] = offset;
+  }
   start_[0] = 0;
+  start_[nc] = static_cast<std::uint32_t>(n);
 }
 
 }  // namespace ladle

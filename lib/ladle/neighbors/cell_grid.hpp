@@ -243,6 +243,8 @@ class CellGrid {
   std::vector<int> cell_of_particle_;
   std::vector<std::uint8_t> near_particles_;  ///< per cell: its stencil holds a particle (empty: unknown)
   std::vector<std::uint8_t> mark_scratch_;    ///< mark_stencils_with_particles' line and ring buffers
+  std::vector<size_t> range_first_cell_;      ///< build(): each thread's first cell (and the end)
+  std::vector<std::uint32_t> range_total_;    ///< build(): particles in each thread's cells
 };
 
 }  // namespace ladle
