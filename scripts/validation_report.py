@@ -120,11 +120,18 @@ def main():
            "2.5 % at dx = 2 mm, where that depth holds 50 Pa), against the measured surface they are",
            "within the figures above. The CI test also requires the surface within dx/5 of the fill",
            "height, so that a tank that loses or gains height cannot pass by moving H.",
-           "The speeds come from single particles that hop into a new place in the packing now and",
-           "then, anywhere in the tank; the window column shows their size. The 2D no-slip tank fails",
-           "on its end speed (1.24 %, one particle at the left wall). The hops do not grow with",
-           "time (2D, dx = 2 mm, settled 2.5 s instead of 1.5 s: end speeds 0.35 % / 0.97 %, window",
-           "2.1 % / 0.96 %, pressure 1.31 % / 1.39 %, free / no slip; measured 2026-12-13).", ""]
+           "The speeds come from particles that move into new places in the packing now and then,",
+           "in small groups, anywhere in the tank (the mean speed stays near 0.1 % of sqrt(gH)); the",
+           "window column shows their size. **In 2D the end speed passes by chance, not by margin**:",
+           "at some instant of the last 30 % of the run a particle moves at 1.3 to 1.4 % of sqrt(gH)",
+           "in both 2D tanks, and which rearrangement is under way at the end time depends on the",
+           "rounding of the sums: the 2D no-slip tank ended at 1.24 % (FAIL) in the run of",
+           "2026-12-13 23:00 and at 0.50 % in that of 2026-12-14, with the same physics but a rate",
+           "loop that adds its pairs in another order (the packed SIMD loop, written in between). The",
+           "hops do not grow with time (2D, dx = 2 mm, settled 2.5 s instead of 1.5 s: end speeds",
+           "0.35 % / 0.97 %, window 2.1 % / 0.96 %, pressure 1.31 % / 1.39 %, free / no slip; measured",
+           "2026-12-13). A start from a relaxed packing instead of the square lattice would remove",
+           "them; not done.", ""]
 
     md += ["## 2. Dam break, Martin & Moyce (1952)", "",
            "Square column a = 57.15 mm, height 2a, in a tank 6a long. Surge front Z/a against",
