@@ -4,7 +4,7 @@
 //
 //   ladle-bench                 # all cases
 //   ladle-bench 3d-1.73 2d-1.41 # selected cases; --steps N overrides the step count,
-//                               # --repeat N the runs per thread count (default 3, median)
+//                               # --repeat N the runs per thread count (default 5, median)
 //
 // The figures are printed; nothing fails on time.
 #include <omp.h>
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
       {"2d-1.30", 2, KernelChoice::WendlandC2, 1.30, 60},
   };
   std::vector<std::string> wanted;
-  int steps = 0, repeat = 3;
+  int steps = 0, repeat = 5;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
