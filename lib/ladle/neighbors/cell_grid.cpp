@@ -115,7 +115,7 @@ void CellGrid::build(const std::vector<Vec3>& positions) {
   // The cell starts serve as the insertion cursors (no second per-cell array: 4 bytes a cell
   // per grid, and a solver has four grids over the whole mold); after the scatter start_[c]
   // holds the end of cell c, and a shift within each range puts the starts back.
-  const int* cells = nullptr;
+  const int* cells = cell_of_particle_.data();
 #pragma omp parallel if (n > kParallelStream)
   {
     const int team = omp_get_num_threads(), thread = omp_get_thread_num();
@@ -123,7 +123,6 @@ void CellGrid::build(const std::vector<Vec3>& positions) {
     for (size_t i = 0; i < n; ++i) cell_of_particle_[i] = cell_of(positions[i]);
 #pragma omp single
     {
-      cells = cell_of_particle_.data();
       range_first_cell_.assign(size_t(team) + 1, 0);
       range_total_.assign(size_t(team) + 1, 0);
       range_first_cell_[size_t(team)] = nc;
@@ -155,8 +154,7 @@ void CellGrid::build(const std::vector<Vec3>& positions) {
     for (size_t c = c1; c-- > c0 + 1;) start_[c] = start_[c - 1];
     if (c1 > c0) start_[c0] = offset;
   }
-  start_[0] = 0;
-  start_[nc] = static_cast<std::uint32_t>(n);
+  // start_[nc] = n: the last range always holds cells (its first cell is some particle's, < nc).
 }
 
 }  // namespace ladle

@@ -48,6 +48,11 @@ class CellGrid {
   }
   int cell_index(int i, int j, int k) const { return (k * dims_[1] + j) * dims_[0] + i; }
   int cell_index(const std::array<int, 3>& c) const { return cell_index(c[0], c[1], c[2]); }
+  /// The inverse of cell_index.
+  std::array<int, 3> coords_of_cell(int cell) const {
+    const int nxy = dims_[0] * dims_[1];
+    return {cell % dims_[0], (cell % nxy) / dims_[0], cell / nxy};
+  }
   /// Whether `o` divides space into the same cells (its coords_of agrees for every point; the
   /// reach may differ): a loop over several such grids computes a point's cell once.
   bool same_cells(const CellGrid& o) const {
@@ -75,11 +80,11 @@ class CellGrid {
   /// The lower and upper corner of cell `cell` (a periodic axis's cells fill its period; in 2D
   /// the z extent is that of the configured box).
   void cell_box(int cell, Vec3& lower, Vec3& upper) const {
-    const int c[3] = {cell % dims_[0], (cell / dims_[0]) % dims_[1], cell / (dims_[0] * dims_[1])};
+    const std::array<int, 3> c = coords_of_cell(cell);
     lower = upper = lo_;
     for (int a = 0; a < dimension_; ++a) {
       const double size = a == periodic_axis_ ? period_ / dims_[static_cast<size_t>(a)] : cell_size_;
-      lower[a] = lo_[a] + c[a] * size;
+      lower[a] = lo_[a] + c[static_cast<size_t>(a)] * size;
       upper[a] = lower[a] + size;
     }
   }
@@ -162,8 +167,7 @@ class CellGrid {
   /// point, fixed for the run, is looked up once, not every step).
   template <class F>
   void for_each_stencil_range_at(int cell, F&& f) const {
-    const int nxy = dims_[0] * dims_[1];
-    for_each_stencil_range_of({cell % dims_[0], (cell % nxy) / dims_[0], cell / nxy}, f);
+    for_each_stencil_range_of(coords_of_cell(cell), f);
   }
   template <class F>
   void for_each_stencil_range_of(const std::array<int, 3>& c, F&& f) const {
