@@ -6,7 +6,13 @@ get_filename_component(LADLE_REFDATA "${CMAKE_SOURCE_DIR}/../shared/refdata" ABS
 function(ladle_test module)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(test_${module} ${T_SOURCES})
-  target_link_libraries(test_${module} PRIVATE ladle_core ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # A module's tests link that module (and what it names in LIBS): they see what it reaches.
+  set(own)
+  if(TARGET ladle_${module})
+    set(own ladle_${module})
+  endif()
+  target_link_libraries(test_${module} PRIVATE ${own} ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(test_${module} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
   target_compile_definitions(test_${module} PRIVATE
     LADLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LADLE_REFDATA="${LADLE_REFDATA}"
     LADLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -14,7 +20,7 @@ function(ladle_test module)
   gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core io kernels neighbors physics boundary inlet integrate geometry analysis validation tools fuzz)
+foreach(module core io kernels neighbors physics boundary inlet domain integrate geometry analysis validation tools fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

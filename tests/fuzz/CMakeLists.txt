@@ -24,7 +24,7 @@ if(LADLE_FUZZ)
 endif()
 
 add_executable(fuzz_replay_case_file replay_main.cpp ${LADLE_FUZZ_CASE_SOURCES})
-target_link_libraries(fuzz_replay_case_file PRIVATE ladle_core)
+target_link_libraries(fuzz_replay_case_file PRIVATE ladle_io)
 add_executable(fuzz_replay_mold_import replay_main.cpp ${LADLE_FUZZ_MOLD_SOURCES})
 target_link_libraries(fuzz_replay_mold_import PRIVATE ladle_geometry nlohmann_json::nlohmann_json)
 add_test(NAME fuzz_replay_case_file

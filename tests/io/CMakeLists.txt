@@ -1,1 +1,1 @@
-ladle_test(io SOURCES test_case_config.cpp test_point_cloud.cpp)
+ladle_test(io SOURCES test_case_config.cpp test_case_keys.cpp test_point_cloud.cpp)

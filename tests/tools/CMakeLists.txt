@@ -14,3 +14,8 @@ if(TARGET ladle-mesh AND TARGET ladle-solve)
                    $<TARGET_FILE:ladle-solve> ${CMAKE_SOURCE_DIR})
   set_tests_properties(resume_after_kill PROPERTIES LABELS tools TIMEOUT 300)
 endif()
+# layering: includes between modules follow each module's DEPS (lib/CMakeLists.txt).
+add_test(NAME layering
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${CMAKE_SOURCE_DIR}/lib
+                 ${CMAKE_BINARY_DIR}/ladle_module_deps.txt)
+set_tests_properties(layering PROPERTIES LABELS layering TIMEOUT 60)

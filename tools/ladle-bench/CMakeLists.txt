@@ -3,4 +3,4 @@
 # builder of tests/support.
 add_executable(ladle-bench main.cpp)
 target_include_directories(ladle-bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(ladle-bench PRIVATE ladle_core)
+target_link_libraries(ladle-bench PRIVATE ladle_integrate)

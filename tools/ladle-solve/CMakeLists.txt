@@ -1,2 +1,4 @@
-add_executable(ladle-solve main.cpp)
-target_link_libraries(ladle-solve PRIVATE ladle_core CLI11::CLI11)
+# SPDX-License-Identifier: MIT
+# The run loop (snapshots, logs, checkpoint scheduling) is the program's own: solve_app.cpp.
+add_executable(ladle-solve main.cpp solve_app.cpp)
+target_link_libraries(ladle-solve PRIVATE ladle_integrate ladle_io CLI11::CLI11)

@@ -14,7 +14,7 @@
 #include <cstdio>
 
 #include "ladle/core/error.hpp"
-#include "ladle/integrate/run_output.hpp"
+#include "solve_app.hpp"
 #include "ladle/integrate/simulation.hpp"
 
 namespace {
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     options.quiet = quiet;
     options.stop = &g_stop;
     options.resume = resume;
-    ladle::RunResult r = ladle::run_case(config, options);
+    ladle::RunResult r = ladle::solve_case(config, options);
     std::printf(
         "ladle-solve: %s at t = %.4g s after %lld steps in %.1f s; %lld particles leaked, %lld wall contacts put "
         "back; output in %s\n",

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# ladle/analysis: post-processing of solver snapshots (occupancy, pores, fill time, reports).
-target_sources(ladle_core PRIVATE
-  occupancy.cpp pores.cpp pore_tracker.cpp fill_time.cpp gate_velocity.cpp
-  raster.cpp plot.cpp report.cpp run_analysis.cpp particle_picture.cpp)
+# analysis: post-processing of solver snapshots (occupancy, pores, fill time, reports).
+ladle_module(analysis
+  SOURCES occupancy.cpp pores.cpp pore_tracker.cpp fill_time.cpp gate_velocity.cpp
+          raster.cpp plot.cpp report.cpp run_analysis.cpp particle_picture.cpp
+  DEPS core io kernels PRIVATE_LIBS ${VTK_LIBRARIES})

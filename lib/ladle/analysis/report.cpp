@@ -69,11 +69,13 @@ std::string fill_time_text(const RunAnalysis& r) {
   return r.time_filled >= 0 ? f("%.4g s", r.time_filled) : std::string("not reached");
 }
 
-}  // namespace
+/// A header-and-value row of the inputs and summary tables (both already HTML).
+void table_row(std::ostream& o, const std::string& k, const std::string& v) {
+  o << "<tr><th class=\"l\">" << k << "</th><td class=\"l\">" << v << "</td></tr>\n";
+}
 
-std::string render_report_html(const RunAnalysis& r) {
-  const Units vu = vol_units(r.dimension);
-  std::ostringstream o;
+/// From the doctype to the introductory note under the title.
+void write_report_head(std::ostream& o, const RunAnalysis& r) {
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"ladle_format_version\" content=\""
     << kFormatVersion << "\">\n<title>Ladle fill report: " << html_escape(r.case_name) << "</title>\n"
     << kStyle << "</head>\n<body>\n";
@@ -81,105 +83,116 @@ std::string render_report_html(const RunAnalysis& r) {
   o << "<p class=\"note\">Ladle post-processing, format version " << kFormatVersion
     << ". Air is dry cavity cells (SPH colour function &le; 0.5 on a grid of " << f("%.3g", r.mask.spacing * 1e3)
     << " mm cells); entrapped pores are dry regions not connected to a vent.</p>\n";
+}
 
-  // Inputs.
+void write_inputs_table(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   o << "<h2>Inputs</h2>\n<table id=\"table-inputs\">\n";
-  auto row = [&](const std::string& k, const std::string& v) {
-    o << "<tr><th class=\"l\">" << k << "</th><td class=\"l\">" << v << "</td></tr>\n";
-  };
-  row("Case file", html_escape(r.case_file));
-  row("Mold", html_escape(r.mold_file));
-  row("Run", html_escape(r.run_dir));
-  row("Dimension", std::to_string(r.dimension) + "D");
-  row("Particle spacing dx", f("%.4g mm", r.dx * 1e3));
-  row("Smoothing length h", f("%.4g mm", r.h * 1e3));
-  row("Reference density", f("%.6g kg/m&sup3;", r.rho0));
-  row("Analysis grid", std::to_string(r.mask.cells[0]) + " &times; " + std::to_string(r.mask.cells[1]) +
-                           (r.dimension == 3 ? " &times; " + std::to_string(r.mask.cells[2]) : std::string()) +
-                           " cells of " + f("%.4g mm", r.mask.spacing * 1e3));
-  row("Cavity volume", f("%.6g ", r.mask.cavity_volume() * vu.scale) + vu.name);
-  row("Snapshots", std::to_string(r.times.size()) +
-                       (r.times.empty() ? std::string() : ", t = " + f("%.4g", r.times.front()) + " to " + f("%.4g s", r.times.back())));
-  row("Vents", std::to_string(r.vents));
+  table_row(o, "Case file", html_escape(r.case_file));
+  table_row(o, "Mold", html_escape(r.mold_file));
+  table_row(o, "Run", html_escape(r.run_dir));
+  table_row(o, "Dimension", std::to_string(r.dimension) + "D");
+  table_row(o, "Particle spacing dx", f("%.4g mm", r.dx * 1e3));
+  table_row(o, "Smoothing length h", f("%.4g mm", r.h * 1e3));
+  table_row(o, "Reference density", f("%.6g kg/m&sup3;", r.rho0));
+  table_row(o, "Analysis grid", std::to_string(r.mask.cells[0]) + " &times; " + std::to_string(r.mask.cells[1]) +
+                                    (r.dimension == 3 ? " &times; " + std::to_string(r.mask.cells[2]) : std::string()) +
+                                    " cells of " + f("%.4g mm", r.mask.spacing * 1e3));
+  table_row(o, "Cavity volume", f("%.6g ", r.mask.cavity_volume() * vu.scale) + vu.name);
+  const std::string time_span =
+      r.times.empty() ? std::string() : ", t = " + f("%.4g", r.times.front()) + " to " + f("%.4g s", r.times.back());
+  table_row(o, "Snapshots", std::to_string(r.times.size()) + time_span);
+  table_row(o, "Vents", std::to_string(r.vents));
   std::string gates;
   for (const auto& g : r.gate_names) gates += (gates.empty() ? "" : ", ") + html_escape(g);
-  row("Gates", gates.empty() ? "none" : gates);
-  row("Critical gate velocity", f("%.3g m/s", r.critical_gate_velocity));
-  row("Resolution limit", "air regions under " + std::to_string(r.min_pore_cells) + " cells (" +
-                              f("%.4g ", r.resolution_volume * vu.scale) + vu.name + " = (2 dx)<sup>" +
-                              std::to_string(r.dimension) + "</sup>) are below resolution: counted, not reported as pores");
+  table_row(o, "Gates", gates.empty() ? "none" : gates);
+  table_row(o, "Critical gate velocity", f("%.3g m/s", r.critical_gate_velocity));
+  table_row(o, "Resolution limit",
+            "air regions under " + std::to_string(r.min_pore_cells) + " cells (" + f("%.4g ", r.resolution_volume * vu.scale) +
+                vu.name + " = (2 dx)<sup>" + std::to_string(r.dimension) +
+                "</sup>) are below resolution: counted, not reported as pores");
   o << "</table>\n";
+}
 
-  // Summary.
+/// A gate's summary: its largest normal speed, flagged when over the critical velocity.
+std::string gate_speed_text(const RunAnalysis& r, const GateSeries& g) {
+  const double m = g.max_speed();
+  const bool over = std::isfinite(m) && m > r.critical_gate_velocity;
+  return "max normal speed " + f("%.3g m/s", m) +
+         (over ? " <span class=\"warn\">exceeds the critical velocity for " +
+                     f("%.3g s", g.time_above(r.times, r.critical_gate_velocity)) + "</span>"
+               : std::string(" (below critical)"));
+}
+
+void write_summary_table(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   const auto trapped = r.trapped();
   o << "<h2>Summary</h2>\n<table id=\"table-summary\">\n";
-  row("Final fill fraction", f("%.4f", r.final_fill()) + " (mass check " +
-                                 f("%.4f", r.fill.empty() ? 0.0 : r.fill.back().mass_fraction) + ")");
-  row("Fill time", fill_time_text(r) + " (fill fraction &ge; " + f("%.3g", r.fill_threshold) + ")");
-  row("Trapped pores at the end", std::to_string(trapped.size()) + ", total " + f("%.4g ", r.trapped_volume() * vu.scale) + vu.name);
-  row("Below-resolution air at the end", std::to_string(r.fill.empty() ? 0 : r.fill.back().below_resolution) + " region(s)");
-  for (const auto& g : r.gates) {
-    const double m = g.max_speed();
-    const bool over = std::isfinite(m) && m > r.critical_gate_velocity;
-    row("Gate " + html_escape(g.name), "max normal speed " + f("%.3g m/s", m) +
-                                           (over ? " <span class=\"warn\">exceeds the critical velocity for " +
-                                                       f("%.3g s", g.time_above(r.times, r.critical_gate_velocity)) + "</span>"
-                                                 : std::string(" (below critical)")));
-  }
+  table_row(o, "Final fill fraction", f("%.4f", r.final_fill()) + " (mass check " +
+                                          f("%.4f", r.fill.empty() ? 0.0 : r.fill.back().mass_fraction) + ")");
+  table_row(o, "Fill time", fill_time_text(r) + " (fill fraction &ge; " + f("%.3g", r.fill_threshold) + ")");
+  table_row(o, "Trapped pores at the end",
+            std::to_string(trapped.size()) + ", total " + f("%.4g ", r.trapped_volume() * vu.scale) + vu.name);
+  table_row(o, "Below-resolution air at the end",
+            std::to_string(r.fill.empty() ? 0 : r.fill.back().below_resolution) + " region(s)");
+  for (const auto& g : r.gates) table_row(o, "Gate " + html_escape(g.name), gate_speed_text(r, g));
   o << "</table>\n";
+}
 
-  // Plots.
+void write_fill_plot(std::ostream& o, const RunAnalysis& r) {
   o << "<h2>Fill fraction</h2>\n";
-  {
-    PlotSpec p = fill_fraction_plot("plot-fill");
-    PlotSeries wet{"wet cells / cavity", {}, {}, kPalette[0], false};
-    PlotSeries mass{"fluid mass / rho0 / cavity", {}, {}, kPalette[1], true};
-    for (const auto& row2 : r.fill) {
-      wet.x.push_back(row2.time), wet.y.push_back(row2.wet_fraction);
-      mass.x.push_back(row2.time), mass.y.push_back(row2.mass_fraction);
-    }
-    p.series = {wet, mass};
-    p.reference_y = r.fill_threshold;
-    p.reference_label = "filled";
-    o << svg_line_plot(p);
+  PlotSpec p = fill_fraction_plot("plot-fill");
+  PlotSeries wet{"wet cells / cavity", {}, {}, kPalette[0], false};
+  PlotSeries mass{"fluid mass / rho0 / cavity", {}, {}, kPalette[1], true};
+  for (const auto& row : r.fill) {
+    wet.x.push_back(row.time), wet.y.push_back(row.wet_fraction);
+    mass.x.push_back(row.time), mass.y.push_back(row.mass_fraction);
   }
-  o << "<h2>Pore volume over time</h2>\n";
-  {
-    PlotSpec p;
-    p.id = "plot-pores";
-    p.title = "Entrapped air pores";
-    p.x_label = "time (s)";
-    p.y_label = std::string("volume (") + (r.dimension == 2 ? "mm2" : "mm3") + ")";
-    p.y_min = 0.0;
-    int k = 0;
-    PlotSeries total{"all pores", {}, {}, "#000000", true};
-    for (const auto& row2 : r.fill) total.x.push_back(row2.time), total.y.push_back(row2.pore_volume * vu.scale);
-    p.series.push_back(total);
-    for (const auto& tp : r.tracker.pores()) {
-      if (k >= 9) break;
-      PlotSeries s{"pore " + std::to_string(tp.id), {}, {}, kPalette[k++ % 10], false};
-      for (const auto& h : tp.history) s.x.push_back(h.time), s.y.push_back(h.region.volume * vu.scale);
-      p.series.push_back(s);
-    }
-    o << svg_line_plot(p);
-    if (r.tracker.pores().size() > 9) o << "<p class=\"note\">The plot shows the first 9 pores; the table lists all.</p>\n";
-  }
-  if (!r.gates.empty()) {
-    o << "<h2>Gate velocity</h2>\n";
-    PlotSpec p;
-    p.id = "plot-gates";
-    p.title = "Mean normal speed just inside each gate";
-    p.x_label = "time (s)";
-    p.y_label = "speed (m/s)";
-    p.y_min = 0.0;
-    int k = 0;
-    for (const auto& g : r.gates) p.series.push_back({g.name, r.times, g.speed, kPalette[k++ % 10], false});
-    p.reference_y = r.critical_gate_velocity;
-    p.reference_label = "critical";
-    o << svg_line_plot(p);
-  }
+  p.series = {wet, mass};
+  p.reference_y = r.fill_threshold;
+  p.reference_label = "filled";
+  o << svg_line_plot(p);
+}
 
-  // Pictures.
+/// The total pore volume and the first 9 pores' own volumes over time.
+void write_pore_volume_plot(std::ostream& o, const RunAnalysis& r, const Units& vu) {
+  o << "<h2>Pore volume over time</h2>\n";
+  PlotSpec p;
+  p.id = "plot-pores";
+  p.title = "Entrapped air pores";
+  p.x_label = "time (s)";
+  p.y_label = std::string("volume (") + (r.dimension == 2 ? "mm2" : "mm3") + ")";
+  p.y_min = 0.0;
+  int k = 0;
+  PlotSeries total{"all pores", {}, {}, "#000000", true};
+  for (const auto& row : r.fill) total.x.push_back(row.time), total.y.push_back(row.pore_volume * vu.scale);
+  p.series.push_back(total);
+  for (const auto& tp : r.tracker.pores()) {
+    if (k >= 9) break;
+    PlotSeries s{"pore " + std::to_string(tp.id), {}, {}, kPalette[k++ % 10], false};
+    for (const auto& h : tp.history) s.x.push_back(h.time), s.y.push_back(h.region.volume * vu.scale);
+    p.series.push_back(s);
+  }
+  o << svg_line_plot(p);
+  if (r.tracker.pores().size() > 9) o << "<p class=\"note\">The plot shows the first 9 pores; the table lists all.</p>\n";
+}
+
+/// Only for a run with gates.
+void write_gate_velocity_plot(std::ostream& o, const RunAnalysis& r) {
+  o << "<h2>Gate velocity</h2>\n";
+  PlotSpec p;
+  p.id = "plot-gates";
+  p.title = "Mean normal speed just inside each gate";
+  p.x_label = "time (s)";
+  p.y_label = "speed (m/s)";
+  p.y_min = 0.0;
+  int k = 0;
+  for (const auto& g : r.gates) p.series.push_back({g.name, r.times, g.speed, kPalette[k++ % 10], false});
+  p.reference_y = r.critical_gate_velocity;
+  p.reference_label = "critical";
+  o << svg_line_plot(p);
+}
+
+/// The snapshot pictures with their colour legend.
+void write_fill_pictures(std::ostream& o, const RunAnalysis& r) {
   o << "<h2>The fill</h2>\n<p class=\"note\">Legend:<span class=\"swatch\" style=\"background:#2d6ec8\"></span>metal"
        "<span class=\"swatch\" style=\"background:#ebebeb\"></span>vented air"
        "<span class=\"swatch\" style=\"background:#e62828\"></span>entrapped pore (P = id)"
@@ -187,6 +200,10 @@ std::string render_report_html(const RunAnalysis& r) {
        "<span class=\"swatch\" style=\"background:#6e6e6e\"></span>mold"
     << (r.dimension == 3 ? ". 3D: mid-plane slices normal to z, y and x." : "") << "</p>\n";
   for (const auto& pic : r.pictures) o << img(pic);
+}
+
+/// The fill-time picture and the table of the (at most 20) last-to-fill regions.
+void write_last_to_fill(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   o << "<h2>Fill time and last-to-fill regions</h2>\n" << img(r.fill_time_picture);
   o << "<p class=\"note\">Last to fill: the latest " << f("%.3g", 100 * r.late_fraction)
     << " % of the cavity volume (never-wet cells count as latest). These are where vents and overflows belong.</p>\n";
@@ -199,29 +216,51 @@ std::string render_report_html(const RunAnalysis& r) {
       << g.never_filled_cells << "</td></tr>\n";
   }
   o << "</table>\n";
+}
 
-  // Pore table.
+/// A pore's splits and merges, as the pore table's history cell.
+std::string pore_history_text(const TrackedPore& p) {
+  std::string hist;
+  if (p.split_from >= 0) hist += "split from " + std::to_string(p.split_from) + "; ";
+  if (!p.merged_from.empty()) {
+    hist += "absorbed";
+    for (int m : p.merged_from) hist += " " + std::to_string(m);
+    hist += "; ";
+  }
+  if (p.merged_into >= 0) hist += "merged into " + std::to_string(p.merged_into) + "; ";
+  return hist;
+}
+
+void write_pore_table(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   o << "<h2>Pores</h2>\n<table id=\"table-pores\"><tr><th>id</th><th class=\"l\">status</th><th>born (s)</th>"
        "<th>ended (s)</th><th class=\"l\">history</th><th>max volume ("
     << vu.name << ")</th><th>last volume (" << vu.name << ")</th><th>eq. diameter (mm)</th><th>centroid (mm)</th></tr>\n";
   for (const auto& p : r.tracker.pores()) {
-    std::string hist;
-    if (p.split_from >= 0) hist += "split from " + std::to_string(p.split_from) + "; ";
-    if (!p.merged_from.empty()) {
-      hist += "absorbed";
-      for (int m : p.merged_from) hist += " " + std::to_string(m);
-      hist += "; ";
-    }
-    if (p.merged_into >= 0) hist += "merged into " + std::to_string(p.merged_into) + "; ";
     const std::string status = p.open ? "<span class=\"warn\">trapped</span>" : html_escape(p.closure);
     o << "<tr><td>" << p.id << "</td><td class=\"l\">" << status << "</td><td>" << f("%.4g", p.birth_time) << "</td><td>"
-      << (p.end_time >= 0 ? f("%.4g", p.end_time) : std::string("&ndash;")) << "</td><td class=\"l\">" << hist
-      << "</td><td>" << f("%.4g", p.max_volume * vu.scale) << "</td><td>" << f("%.4g", p.last().region.volume * vu.scale)
-      << "</td><td>" << f("%.3g", p.last().equivalent_diameter * 1e3) << "</td><td>"
-      << centroid_mm(p.last().region.centroid, r.dimension) << "</td></tr>\n";
+      << (p.end_time >= 0 ? f("%.4g", p.end_time) : std::string("&ndash;")) << "</td><td class=\"l\">"
+      << pore_history_text(p) << "</td><td>" << f("%.4g", p.max_volume * vu.scale) << "</td><td>"
+      << f("%.4g", p.last().region.volume * vu.scale) << "</td><td>" << f("%.3g", p.last().equivalent_diameter * 1e3)
+      << "</td><td>" << centroid_mm(p.last().region.centroid, r.dimension) << "</td></tr>\n";
   }
   o << "</table>\n";
   if (r.tracker.pores().empty()) o << "<p>No entrapped air pore at any snapshot.</p>\n";
+}
+
+}  // namespace
+
+std::string render_report_html(const RunAnalysis& r) {
+  const Units vu = vol_units(r.dimension);
+  std::ostringstream o;
+  write_report_head(o, r);
+  write_inputs_table(o, r, vu);
+  write_summary_table(o, r, vu);
+  write_fill_plot(o, r);
+  write_pore_volume_plot(o, r, vu);
+  if (!r.gates.empty()) write_gate_velocity_plot(o, r);
+  write_fill_pictures(o, r);
+  write_last_to_fill(o, r, vu);
+  write_pore_table(o, r, vu);
   o << "</body>\n</html>\n";
   return o.str();
 }

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ladle/io/case_config.hpp"
+#include "ladle/core/case_types.hpp"
 #include "ladle/neighbors/sph_source.hpp"
 #include "ladle/particles/particle_store.hpp"
 #include "ladle/physics/eos_tait.hpp"

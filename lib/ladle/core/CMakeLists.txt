@@ -1,1 +1,4 @@
-target_sources(ladle_core PRIVATE units.cpp atomic_file.cpp progress.cpp)
+# SPDX-License-Identifier: MIT
+# core: SI types, errors, units, atomic writes, progress, the case's shared types.
+ladle_module(core SOURCES units.cpp atomic_file.cpp progress.cpp case_types.cpp)
+target_link_libraries(ladle_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -173,212 +173,283 @@ void check_size_for_dx(const CaseConfig& config, const MoldUnits& units, const V
   }
 }
 
-}  // namespace
+/// A bounding box grown one point at a time; empty (lo above hi) until the first point.
+struct Box {
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  void add(const Vec3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+};
 
-MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
-  MeshResult result;
-  const std::string file = config.mold_file.string();
-  const MoldUnits units{config.mold_unit_scale, config.mold_units};
-  const int dim = config.dimension;
-  const Real dx = config.dx;
-  const Real support = 2.0 * config.h();
-  nlohmann::json steps = nlohmann::json::array();
-  auto& warnings = result.warnings;
-  if (log) std::fprintf(log, "ladle-mesh: %s (%dD, dx = %s)\n", file.c_str(), dim, format_length(dx, units).c_str());
+/// The cavity's boundary in run coordinates: outlines in 2D, the surface itself in 3D.
+struct RunBoundary {
+  std::unique_ptr<SurfaceQuery> query;
+  std::vector<WallSample> walls;  ///< Type I particles
+  Real cavity_measure = 0;        ///< volume (3D, m3) or area (2D, m2)
+  Real boundary_measure = 0;      ///< surface area (3D, m2) or perimeter (2D, m)
+  Box box;
+};
 
+/// Import, then check and repair; each step's outcome goes to `steps` and `log`.
+TriangleSurface import_checked_mold(const CaseConfig& config, const MoldUnits& units, nlohmann::json& steps,
+                                    std::vector<std::string>& warnings, std::FILE* log) {
   TriangleSurface surface = import_mold(config.mold_file, config.mold_unit_scale);
   steps.push_back({{"step", "import"}, {"outcome", "ok"},
                    {"detail", std::to_string(surface.triangles.size()) + " triangles, " +
                                   std::to_string(surface.vertices.size()) + " vertices after welding"}});
   if (log) std::fprintf(log, "  %-18s %-8s %zu triangles, %zu vertices\n", "import", "ok", surface.triangles.size(), surface.vertices.size());
-  check_and_repair(surface, file, units, steps, warnings, log);
-  Vec3 mold_lo = Vec3::Constant(1e300), mold_hi = Vec3::Constant(-1e300);
-  for (const Vec3& v : surface.vertices) {
-    mold_lo = mold_lo.cwiseMin(v);
-    mold_hi = mold_hi.cwiseMax(v);
-  }
+  check_and_repair(surface, config.mold_file.string(), units, steps, warnings, log);
+  return surface;
+}
 
-  // Run-coordinate boundary: outlines in 2D, the surface itself in 3D.
-  std::unique_ptr<SurfaceQuery> query;
+/// 2D: the mold's outlines in the slice plane, in run coordinates, straight walls merged.
+std::vector<std::vector<Vec3>> run_outlines(const CaseConfig& config, const TriangleSurface& surface,
+                                            const MoldUnits& units) {
+  auto outlines3 = slice_outlines(surface, *config.slice, config.mold_file.string(), units);
+  std::vector<std::vector<Vec3>> outlines;
+  for (const auto& o : outlines3) {
+    std::vector<Vec3> run;
+    for (const Vec3& p : o) run.push_back(config.slice->project(p));
+    outlines.push_back(merge_collinear(run));
+  }
+  return outlines;
+}
+
+/// 2D: the outlines' segments, each turned so the cavity is on its left; adds their area,
+/// length and extent to `boundary` (whose query must already be set).
+std::vector<Segment2> cavity_segments(const std::vector<std::vector<Vec3>>& outlines, Real dx, RunBoundary& boundary) {
   std::vector<Segment2> segments;
-  std::vector<WallSample> walls;
-  Real cavity_measure = 0, boundary_measure = 0;
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  if (dim == 2) {
-    auto outlines3 = slice_outlines(surface, *config.slice, file, units);
-    std::vector<std::vector<Vec3>> outlines;
-    for (const auto& o : outlines3) {
-      std::vector<Vec3> run;
-      for (const Vec3& p : o) run.push_back(config.slice->project(p));
-      outlines.push_back(merge_collinear(run));
+  for (const auto& o : outlines)
+    for (size_t k = 0; k < o.size(); ++k) {
+      Segment2 s{o[k], o[(k + 1) % o.size()]};
+      Vec3 d = s.b - s.a;
+      Vec3 left = Vec3(-d.y(), d.x(), 0).normalized();
+      // The side the cavity is on: probe a hair off the segment's midpoint.
+      Vec3 mid = 0.5 * (s.a + s.b);
+      s.inward = boundary.query->inside(mid + 1e-6 * dx * left) ? left : Vec3(-left);
+      if (s.inward.dot(left) < 0) std::swap(s.a, s.b);  // cavity on the left: Green's theorem below
+      boundary.cavity_measure += 0.5 * (s.a.x() * s.b.y() - s.b.x() * s.a.y());
+      boundary.boundary_measure += d.norm();
+      segments.push_back(s);
+      boundary.box.add(s.a);
+      boundary.box.add(s.b);
     }
-    Vec3 run_lo = Vec3::Constant(1e300), run_hi = Vec3::Constant(-1e300);
-    for (const auto& o : outlines)
-      for (const Vec3& p : o) {
-        run_lo = run_lo.cwiseMin(p);
-        run_hi = run_hi.cwiseMax(p);
-      }
-    check_size_for_dx(config, units, run_lo, run_hi, mold_lo, mold_hi);  // before the bucket grid
-    query = make_polyline_query(outlines, dx);
-    for (const auto& o : outlines)
-      for (size_t k = 0; k < o.size(); ++k) {
-        Segment2 s{o[k], o[(k + 1) % o.size()]};
-        Vec3 d = s.b - s.a;
-        Vec3 left = Vec3(-d.y(), d.x(), 0).normalized();
-        // The side the cavity is on: probe a hair off the segment's midpoint.
-        Vec3 mid = 0.5 * (s.a + s.b);
-        s.inward = query->inside(mid + 1e-6 * dx * left) ? left : Vec3(-left);
-        if (s.inward.dot(left) < 0) std::swap(s.a, s.b);  // cavity on the left: Green's theorem below
-        cavity_measure += 0.5 * (s.a.x() * s.b.y() - s.b.x() * s.a.y());
-        boundary_measure += d.norm();
-        segments.push_back(s);
-        lo = lo.cwiseMin(s.a).cwiseMin(s.b);
-        hi = hi.cwiseMax(s.a).cwiseMax(s.b);
-      }
-    walls = sample_segments(segments, dx);
-    steps.push_back({{"step", "slice"}, {"outcome", "ok"},
-                     {"detail", std::to_string(outlines.size()) + " closed outlines, " + std::to_string(segments.size()) + " segments"}});
-    if (log) std::fprintf(log, "  %-18s %-8s %zu closed outlines, %zu segments\n", "slice", "ok", outlines.size(), segments.size());
-  } else {
-    check_size_for_dx(config, units, mold_lo, mold_hi, mold_lo, mold_hi);  // before any sampling
-    query = make_triangle_query(surface);
-    cavity_measure = enclosed_volume(surface);
-    boundary_measure = surface_area(surface);
-    for (const Vec3& v : surface.vertices) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
-    walls = sample_triangles(surface, dx);
-  }
+  return segments;
+}
 
-  // Gates: on the surface, pointing into the cavity.
+/// 2D: slice the mold and sample its outlines. `mold`: the mold's box in CAD coordinates.
+RunBoundary sliced_boundary(const CaseConfig& config, const TriangleSurface& surface, const MoldUnits& units,
+                            const Box& mold, nlohmann::json& steps, std::FILE* log) {
+  const Real dx = config.dx;
+  const auto outlines = run_outlines(config, surface, units);
+  Box run;
+  for (const auto& o : outlines)
+    for (const Vec3& p : o) run.add(p);
+  check_size_for_dx(config, units, run.lo, run.hi, mold.lo, mold.hi);  // before the bucket grid
+  RunBoundary boundary;
+  boundary.query = make_polyline_query(outlines, dx);
+  const std::vector<Segment2> segments = cavity_segments(outlines, dx, boundary);
+  boundary.walls = sample_segments(segments, dx);
+  steps.push_back({{"step", "slice"}, {"outcome", "ok"},
+                   {"detail", std::to_string(outlines.size()) + " closed outlines, " + std::to_string(segments.size()) + " segments"}});
+  if (log) std::fprintf(log, "  %-18s %-8s %zu closed outlines, %zu segments\n", "slice", "ok", outlines.size(), segments.size());
+  return boundary;
+}
+
+/// 3D: the checked surface is the boundary; sample its triangles.
+RunBoundary surface_boundary(const CaseConfig& config, const TriangleSurface& surface, const MoldUnits& units,
+                             const Box& mold) {
+  check_size_for_dx(config, units, mold.lo, mold.hi, mold.lo, mold.hi);  // before any sampling
+  RunBoundary boundary;
+  boundary.query = make_triangle_query(surface);
+  boundary.cavity_measure = enclosed_volume(surface);
+  boundary.boundary_measure = surface_area(surface);
+  for (const Vec3& v : surface.vertices) boundary.box.add(v);
+  boundary.walls = sample_triangles(surface, config.dx);
+  return boundary;
+}
+
+/// One gate's patch, refused unless it is on the surface, pointing into the cavity.
+GatePatch checked_gate_patch(const CaseConfig& config, const MoldUnits& units, const SurfaceQuery& query,
+                             const Gate& gate, const Box& mold) {
+  const Real dx = config.dx;
+  std::string place = "gate '" + gate.name + "'";
+  // A gate wider than the whole mold is a unit slip, and its inlet layers would be (width/dx)^2.
+  const Real mold_diagonal = (mold.hi - mold.lo).norm();
+  if (std::max(gate.width, gate.length) > mold_diagonal)
+    throw InputError(config.case_file.string(), place,
+                     (gate.shape == GateShape::Circle ? "diameter " + format_length(gate.width, units)
+                                                      : format_length(gate.width, units) + " x " + format_length(gate.length, units)) +
+                         " is larger than the mold (its bounding box's diagonal is " + format_length(mold_diagonal, units) + ")");
+  GatePatch p = gate_patch(config, gate, place);
+  Real off = (query.closest_point(p.centre) - p.centre).norm();
+  if (off > 0.5 * dx)
+    throw InputError(config.case_file.string(), place,
+                     "centre is " + format_length(off, units) + " off the mold surface (allowed: dx/2 = " +
+                         format_length(0.5 * dx, units) + ")");
+  if (!query.inside(p.centre + 0.5 * dx * p.normal))
+    throw InputError(config.case_file.string(), place, "normal points out of the cavity (it must point into it)");
+  return p;
+}
+
+/// Gates: on the surface, pointing into the cavity.
+std::vector<GatePatch> checked_gate_patches(const CaseConfig& config, const MoldUnits& units, const SurfaceQuery& query,
+                                            const Box& mold) {
   std::vector<GatePatch> patches;
-  for (size_t g = 0; g < config.gates.size(); ++g) {
-    const Gate& gate = config.gates[g];
-    std::string place = "gate '" + gate.name + "'";
-    // A gate wider than the whole mold is a unit slip, and its inlet layers would be (width/dx)^2.
-    const Real mold_diagonal = (mold_hi - mold_lo).norm();
-    if (std::max(gate.width, gate.length) > mold_diagonal)
-      throw InputError(config.case_file.string(), place,
-                       (gate.shape == GateShape::Circle ? "diameter " + format_length(gate.width, units)
-                                                        : format_length(gate.width, units) + " x " + format_length(gate.length, units)) +
-                           " is larger than the mold (its bounding box's diagonal is " + format_length(mold_diagonal, units) + ")");
-    GatePatch p = gate_patch(config, gate, place);
-    Real off = (query->closest_point(p.centre) - p.centre).norm();
-    if (off > 0.5 * dx)
-      throw InputError(config.case_file.string(), place,
-                       "centre is " + format_length(off, units) + " off the mold surface (allowed: dx/2 = " +
-                           format_length(0.5 * dx, units) + ")");
-    if (!query->inside(p.centre + 0.5 * dx * p.normal))
-      throw InputError(config.case_file.string(), place, "normal points out of the cavity (it must point into it)");
-    patches.push_back(p);
-  }
-  auto in_any_patch = [&](const Vec3& x, Real tol) {
-    for (const auto& p : patches)
-      if (p.contains(x, tol, 1e-6 * dx)) return true;
-    return false;
-  };
+  for (const Gate& gate : config.gates) patches.push_back(checked_gate_patch(config, units, query, gate, mold));
+  return patches;
+}
 
-  // The inner-node lattice: origin dx/2 inside the bounding box's corner.
+bool on_any_gate(const std::vector<GatePatch>& patches, const Vec3& x, Real tol, Real dx) {
+  for (const auto& p : patches)
+    if (p.contains(x, tol, 1e-6 * dx)) return true;
+  return false;
+}
+
+/// The inner-node lattice: origin dx/2 inside the bounding box's corner.
+Lattice inner_node_lattice(const Box& box, Real dx, Real support, int dim) {
   Lattice lattice;
   lattice.dx = dx;
   lattice.dimension = dim;
-  lattice.origin = lo + Vec3::Constant(0.5 * dx);
+  lattice.origin = box.lo + Vec3::Constant(0.5 * dx);
   if (dim == 2) lattice.origin.z() = 0;
   for (int a = 0; a < 3; ++a) {
     if (a == 2 && dim == 2) continue;
-    lattice.lo[a] = long(std::floor((lo[a] - support - dx - lattice.origin[a]) / dx));
-    lattice.hi[a] = long(std::ceil((hi[a] + support + dx - lattice.origin[a]) / dx));
+    lattice.lo[a] = long(std::floor((box.lo[a] - support - dx - lattice.origin[a]) / dx));
+    lattice.hi[a] = long(std::ceil((box.hi[a] + support + dx - lattice.origin[a]) / dx));
   }
-  std::vector<FluidBlock> blocks = config.fluid_blocks;
-  auto in_block = [&](const Vec3& p) {
-    for (const auto& b : blocks) {
-      Vec3 bl = config.to_run(b.min), bh = config.to_run(b.max);
-      bool in = true;
-      for (int a = 0; a < dim; ++a) in = in && p[a] >= std::min(bl[a], bh[a]) && p[a] <= std::max(bl[a], bh[a]);
-      if (in) return true;
-    }
-    return false;
-  };
-  std::vector<Ghost> ghosts;
-  std::vector<Vec3> fluid;
-  GhostCounts counts;
-  classify_lattice(*query, lattice, support, in_block, ghosts, fluid, counts);
+  return lattice;
+}
 
-  // Nothing may block the inflow: no wall particles on the gate, no ghosts behind it.
+/// Whether a run-coordinate point lies in one of the case's initial fluid blocks.
+bool in_fluid_block(const CaseConfig& config, const Vec3& p) {
+  for (const auto& b : config.fluid_blocks) {
+    Vec3 bl = config.to_run(b.min), bh = config.to_run(b.max);
+    bool in = true;
+    for (int a = 0; a < config.dimension; ++a) in = in && p[a] >= std::min(bl[a], bh[a]) && p[a] <= std::max(bl[a], bh[a]);
+    if (in) return true;
+  }
+  return false;
+}
+
+struct GateClearance {
+  size_t walls_removed = 0, ghosts_removed = 0;
+};
+
+/// Nothing may block the inflow: no wall particles on the gate, no ghosts behind it.
+GateClearance clear_gates(const std::vector<GatePatch>& patches, Real dx, std::vector<WallSample>& walls,
+                          std::vector<Ghost>& ghosts) {
   size_t walls_before = walls.size(), ghosts_before = ghosts.size();
-  std::erase_if(walls, [&](const WallSample& w) { return in_any_patch(w.position, dx); });
-  std::erase_if(ghosts, [&](const Ghost& g) { return in_any_patch(g.surface_point, dx); });
-  size_t walls_removed = walls_before - walls.size(), ghosts_removed = ghosts_before - ghosts.size();
+  std::erase_if(walls, [&](const WallSample& w) { return on_any_gate(patches, w.position, dx, dx); });
+  std::erase_if(ghosts, [&](const Ghost& g) { return on_any_gate(patches, g.surface_point, dx, dx); });
+  return {walls_before - walls.size(), ghosts_before - ghosts.size()};
+}
 
-  // Particles.
-  PointCloud& pc = result.particles;
+/// The point fields of particles.vtp (mesher.hpp), filled one particle at a time.
+struct ParticleColumns {
+  explicit ParticleColumns(PointCloud& c) : cloud(c) {}
+
+  PointCloud& cloud;  ///< receives the positions as they are added, the fields at the end
   std::vector<int> kind, gate_id, layer;
   std::vector<Vec3> normal, detecting;
   std::vector<Real> measure;
-  const Real cell_measure = std::pow(dx, dim);
-  auto add = [&](const Vec3& p, ParticleKind k, const Vec3& n, const Vec3& det, Real m, int g, int l) {
-    pc.points.push_back(p);
+
+  void add(const Vec3& p, ParticleKind k, const Vec3& n, const Vec3& det, Real m, int g, int l) {
+    cloud.points.push_back(p);
     kind.push_back(int(k));
     normal.push_back(n);
     detecting.push_back(det);
     measure.push_back(m);
     gate_id.push_back(g);
     layer.push_back(l);
-  };
-  for (const Vec3& p : fluid) add(p, ParticleKind::Fluid, Vec3::Zero(), p, cell_measure, -1, -1);
-  for (const auto& w : walls) add(w.position, ParticleKind::Wall, w.normal, w.position, w.measure, -1, -1);
-  for (const auto& g : ghosts) add(g.position, ParticleKind::Ghost, g.normal, g.detecting_point, cell_measure, -1, -1);
-  size_t inlet_count = 0;
-  for (size_t gi = 0; gi < patches.size(); ++gi) {
-    const GatePatch& p = patches[gi];
-    // The patch's own lattice at dx, centred on the gate, 4 layers behind its plane.
-    std::vector<Vec3> lateral{Vec3::Zero()};
-    for (const auto& [axis, half] : p.axes) {
-      long n = std::max(1L, std::lround(2 * half / dx));
-      std::vector<Vec3> next;
-      for (const Vec3& base : lateral)
-        for (long k = 0; k < n; ++k) next.push_back(base + ((k + 0.5) * dx - 0.5 * n * dx) * axis);
-      lateral = next;
-    }
-    for (int k = 0; k < 4; ++k)
-      for (const Vec3& off : lateral) {
-        if (p.radius > 0 && off.norm() > p.radius) continue;
-        Vec3 pos = p.centre + off - (k + 0.5) * dx * p.normal;
-        add(pos, ParticleKind::Inlet, p.normal, pos, cell_measure, int(gi), k);
-        ++inlet_count;
-      }
   }
-  auto put_int = [&](const std::string& name, const std::vector<int>& v) {
-    auto& f = pc.add_field(name, 1, true);
-    f.values.assign(v.begin(), v.end());
-  };
-  auto put_vec = [&](const std::string& name, const std::vector<Vec3>& v) {
-    auto& f = pc.add_field(name, 3);
-    for (const Vec3& x : v) f.values.insert(f.values.end(), {x.x(), x.y(), x.z()});
-  };
-  put_int("kind", kind);
-  put_vec("normal", normal);
-  put_vec("detecting_point", detecting);
-  pc.add_field("measure", 1).values = measure;
-  put_int("gate_id", gate_id);
-  put_int("layer", layer);
-  auto num = [](Real v) {
-    std::ostringstream o;
-    o.precision(17);
-    o << v;
-    return o.str();
-  };
-  pc.metadata["dimension"] = std::to_string(dim);
-  pc.metadata["dx"] = num(dx);
-  pc.metadata["h"] = num(config.h());
-  pc.metadata["lattice_origin"] = num(lattice.origin.x()) + " " + num(lattice.origin.y()) + " " + num(lattice.origin.z());
 
-  // Cavity mask at dx/2 over the bounding box plus 3 dx.
-  ImageGrid& grid = result.cavity;
+  /// Moves the columns into the cloud's fields, in the contract's order.
+  void write_fields() {
+    auto put_int = [&](const std::string& name, const std::vector<int>& v) {
+      auto& f = cloud.add_field(name, 1, true);
+      f.values.assign(v.begin(), v.end());
+    };
+    auto put_vec = [&](const std::string& name, const std::vector<Vec3>& v) {
+      auto& f = cloud.add_field(name, 3);
+      for (const Vec3& x : v) f.values.insert(f.values.end(), {x.x(), x.y(), x.z()});
+    };
+    put_int("kind", kind);
+    put_vec("normal", normal);
+    put_vec("detecting_point", detecting);
+    cloud.add_field("measure", 1).values = measure;
+    put_int("gate_id", gate_id);
+    put_int("layer", layer);
+  }
+};
+
+/// Offsets in a gate's plane of its inlet particles: the patch's own lattice at dx, centred on
+/// the gate.
+std::vector<Vec3> gate_lattice_offsets(const GatePatch& p, Real dx) {
+  std::vector<Vec3> lateral{Vec3::Zero()};
+  for (const auto& [axis, half] : p.axes) {
+    long n = std::max(1L, std::lround(2 * half / dx));
+    std::vector<Vec3> next;
+    for (const Vec3& base : lateral)
+      for (long k = 0; k < n; ++k) next.push_back(base + ((k + 0.5) * dx - 0.5 * n * dx) * axis);
+    lateral = next;
+  }
+  return lateral;
+}
+
+/// Adds the inlet particles of gate `gate_index`, 4 layers behind its plane; returns how many.
+size_t add_inlet_layers(ParticleColumns& columns, const GatePatch& p, int gate_index, Real dx, Real cell_measure) {
+  const std::vector<Vec3> lateral = gate_lattice_offsets(p, dx);
+  size_t count = 0;
+  for (int k = 0; k < 4; ++k)
+    for (const Vec3& off : lateral) {
+      if (p.radius > 0 && off.norm() > p.radius) continue;
+      Vec3 pos = p.centre + off - (k + 0.5) * dx * p.normal;
+      columns.add(pos, ParticleKind::Inlet, p.normal, pos, cell_measure, gate_index, k);
+      ++count;
+    }
+  return count;
+}
+
+/// A number with all 17 significant digits, for metadata read back by the solver.
+std::string full_precision(Real v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+struct ParticleTally {
+  size_t fluid = 0, wall = 0, ghost = 0, inlet = 0;
+};
+
+/// The particle set in `cloud`: fluid, then Type I, Type II and inlet particles.
+ParticleTally assemble_particles(const CaseConfig& config, const Lattice& lattice, const std::vector<Vec3>& fluid,
+                                 const std::vector<WallSample>& walls, const std::vector<Ghost>& ghosts,
+                                 const std::vector<GatePatch>& patches, PointCloud& cloud) {
+  const Real dx = config.dx;
+  const Real cell_measure = std::pow(dx, config.dimension);
+  ParticleColumns columns(cloud);
+  for (const Vec3& p : fluid) columns.add(p, ParticleKind::Fluid, Vec3::Zero(), p, cell_measure, -1, -1);
+  for (const auto& w : walls) columns.add(w.position, ParticleKind::Wall, w.normal, w.position, w.measure, -1, -1);
+  for (const auto& g : ghosts) columns.add(g.position, ParticleKind::Ghost, g.normal, g.detecting_point, cell_measure, -1, -1);
+  size_t inlet_count = 0;
+  for (size_t gi = 0; gi < patches.size(); ++gi) inlet_count += add_inlet_layers(columns, patches[gi], int(gi), dx, cell_measure);
+  columns.write_fields();
+  cloud.metadata["dimension"] = std::to_string(config.dimension);
+  cloud.metadata["dx"] = full_precision(dx);
+  cloud.metadata["h"] = full_precision(config.h());
+  cloud.metadata["lattice_origin"] = full_precision(lattice.origin.x()) + " " + full_precision(lattice.origin.y()) + " " +
+                                     full_precision(lattice.origin.z());
+  return {fluid.size(), walls.size(), ghosts.size(), inlet_count};
+}
+
+/// Cavity mask at dx/2 over the bounding box plus 3 dx.
+void build_cavity_mask(const SurfaceQuery& query, const Box& box, Real dx, int dim, ImageGrid& grid) {
   grid.spacing = 0.5 * dx;
-  grid.origin = lo - Vec3::Constant(3 * dx);
-  for (int a = 0; a < 3; ++a) grid.cells[a] = int(std::ceil((hi[a] - lo[a] + 6 * dx) / grid.spacing - 1e-9));
+  grid.origin = box.lo - Vec3::Constant(3 * dx);
+  for (int a = 0; a < 3; ++a) grid.cells[a] = int(std::ceil((box.hi[a] - box.lo[a] + 6 * dx) / grid.spacing - 1e-9));
   if (dim == 2) {
     grid.origin.z() = 0;
     grid.cells[2] = 1;
@@ -394,30 +465,35 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
   for (long c = 0; c < ncells; ++c) {
     int i = int(c % grid.cells[0]), j = int((c / grid.cells[0]) % grid.cells[1]), k = int(c / (long(grid.cells[0]) * grid.cells[1]));
     Vec3 p = grid.centre(i, j, k);
-    bool in = query->inside(p);
-    Real d = (query->closest_point(p) - p).norm();
+    bool in = query.inside(p);
+    Real d = (query.closest_point(p) - p).norm();
     mask.values[size_t(c)] = in ? 1 : 0;
     sdf.values[size_t(c)] = in ? d : -d;
   }
   grid.metadata["dimension"] = std::to_string(dim);
-  grid.metadata["dx"] = num(dx);
+  grid.metadata["dx"] = full_precision(dx);
+}
 
-  // Passages narrower than 3 dx hold too few fluid particles across to resolve the flow:
-  // count the wall particles whose inward ray leaves the cavity within 3 dx.
+/// Passages narrower than 3 dx hold too few fluid particles across to resolve the flow:
+/// count the wall particles whose inward ray leaves the cavity within 3 dx.
+long count_narrow_passage_walls(const SurfaceQuery& query, const std::vector<WallSample>& walls, Real dx) {
   long narrow = 0;
   const long nwalls = long(walls.size());
 #pragma omp parallel for reduction(+ : narrow) schedule(dynamic, 256)
   for (long w = 0; w < nwalls; ++w)
     for (int k = 1; k <= 6; ++k)
-      if (!query->inside(walls[size_t(w)].position + (0.5 * k) * dx * walls[size_t(w)].normal)) {
+      if (!query.inside(walls[size_t(w)].position + (0.5 * k) * dx * walls[size_t(w)].normal)) {
         ++narrow;
         break;
       }
+  return narrow;
+}
+
+void add_sampling_warnings(long narrow, const GhostCounts& counts, const MoldUnits& units, Real dx, Real support,
+                           std::vector<std::string>& warnings) {
   if (narrow > 0)
     warnings.push_back(std::to_string(narrow) + " wall particles face a passage narrower than 3 dx (" +
                        format_length(3 * dx, units) + ")");
-
-  // Report.
   if (counts.mirrored_outside > 0)
     warnings.push_back(std::to_string(counts.mirrored_outside) + " detecting points fell outside the cavity: " +
                        std::to_string(counts.pulled_back) + " pulled back to dx/2 from the wall, " +
@@ -426,34 +502,87 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
     warnings.push_back(std::to_string(counts.thin_wall) +
                        " ghosts sit in a mold wall thinner than the ghost layers (2h = " + format_length(support, units) +
                        "): the cavity lies behind them too");
-  nlohmann::json& r = result.report;
+}
+
+/// What the mesher found and made, apart from the steps' outcomes and the warnings.
+struct MeshTally {
+  Real cavity_measure = 0, boundary_measure = 0;
+  Box box;
+  ParticleTally particles;
+  GateClearance gates;
+  GhostCounts detecting;
+  long narrow = 0;
+};
+
+/// The content of mesh_report.json.
+void write_mesh_report(const CaseConfig& config, const nlohmann::json& steps, const MeshTally& t,
+                       const std::vector<std::string>& warnings, nlohmann::json& r) {
   r["format_version"] = kFormatVersion;
-  r["input_file"] = file;
+  r["input_file"] = config.mold_file.string();
   r["input_fnv1a64"] = fnv1a_of_file(config.mold_file);
-  r["dimension"] = dim;
-  r["dx"] = dx;
+  r["dimension"] = config.dimension;
+  r["dx"] = config.dx;
   r["h"] = config.h();
   r["steps"] = steps;
-  if (dim == 3) {
-    r["cavity_volume_m3"] = cavity_measure;
-    r["surface_area_m2"] = boundary_measure;
+  if (config.dimension == 3) {
+    r["cavity_volume_m3"] = t.cavity_measure;
+    r["surface_area_m2"] = t.boundary_measure;
   } else {
-    r["cavity_area_m2"] = cavity_measure;
-    r["perimeter_m"] = boundary_measure;
+    r["cavity_area_m2"] = t.cavity_measure;
+    r["perimeter_m"] = t.boundary_measure;
   }
-  r["bounding_box_min"] = {lo.x(), lo.y(), lo.z()};
-  r["bounding_box_max"] = {hi.x(), hi.y(), hi.z()};
-  r["particles"] = {{"fluid", fluid.size()}, {"wall", walls.size()}, {"ghost", ghosts.size()}, {"inlet", inlet_count}};
-  r["gates"] = {{"wall_particles_removed", walls_removed}, {"ghosts_removed", ghosts_removed}};
-  r["detecting_points"] = {{"outside_cavity", counts.mirrored_outside},
-                           {"pulled_back_to_half_dx", counts.pulled_back},
-                           {"ghosts_dropped", counts.dropped},
-                           {"thin_wall_ghosts", counts.thin_wall}};
-  r["narrow_passage_wall_particles"] = narrow;
+  r["bounding_box_min"] = {t.box.lo.x(), t.box.lo.y(), t.box.lo.z()};
+  r["bounding_box_max"] = {t.box.hi.x(), t.box.hi.y(), t.box.hi.z()};
+  r["particles"] = {{"fluid", t.particles.fluid}, {"wall", t.particles.wall}, {"ghost", t.particles.ghost},
+                    {"inlet", t.particles.inlet}};
+  r["gates"] = {{"wall_particles_removed", t.gates.walls_removed}, {"ghosts_removed", t.gates.ghosts_removed}};
+  r["detecting_points"] = {{"outside_cavity", t.detecting.mirrored_outside},
+                           {"pulled_back_to_half_dx", t.detecting.pulled_back},
+                           {"ghosts_dropped", t.detecting.dropped},
+                           {"thin_wall_ghosts", t.detecting.thin_wall}};
+  r["narrow_passage_wall_particles"] = t.narrow;
   r["warnings"] = warnings;
+}
+
+}  // namespace
+
+MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
+  MeshResult result;
+  const MoldUnits units{config.mold_unit_scale, config.mold_units};
+  const int dim = config.dimension;
+  const Real dx = config.dx;
+  const Real support = 2.0 * config.h();
+  nlohmann::json steps = nlohmann::json::array();
+  const std::string file = config.mold_file.string();
+  if (log) std::fprintf(log, "ladle-mesh: %s (%dD, dx = %s)\n", file.c_str(), dim, format_length(dx, units).c_str());
+
+  const TriangleSurface surface = import_checked_mold(config, units, steps, result.warnings, log);
+  Box mold;
+  for (const Vec3& v : surface.vertices) mold.add(v);
+  RunBoundary boundary = dim == 2 ? sliced_boundary(config, surface, units, mold, steps, log)
+                                  : surface_boundary(config, surface, units, mold);
+  const SurfaceQuery& query = *boundary.query;
+  const std::vector<GatePatch> patches = checked_gate_patches(config, units, query, mold);
+
+  const Lattice lattice = inner_node_lattice(boundary.box, dx, support, dim);
+  std::vector<Ghost> ghosts;
+  std::vector<Vec3> fluid;
+  MeshTally tally;
+  classify_lattice(query, lattice, support, [&](const Vec3& p) { return in_fluid_block(config, p); }, ghosts, fluid,
+                   tally.detecting);
+  tally.gates = clear_gates(patches, dx, boundary.walls, ghosts);
+  tally.particles = assemble_particles(config, lattice, fluid, boundary.walls, ghosts, patches, result.particles);
+  build_cavity_mask(query, boundary.box, dx, dim, result.cavity);
+  tally.narrow = count_narrow_passage_walls(query, boundary.walls, dx);
+  add_sampling_warnings(tally.narrow, tally.detecting, units, dx, support, result.warnings);
+
+  tally.cavity_measure = boundary.cavity_measure;
+  tally.boundary_measure = boundary.boundary_measure;
+  tally.box = boundary.box;
+  write_mesh_report(config, steps, tally, result.warnings, result.report);
   if (log) {
     std::fprintf(log, "  %-18s %-8s %zu fluid, %zu wall (Type I), %zu ghost (Type II), %zu inlet\n", "particles", "ok",
-                 fluid.size(), walls.size(), ghosts.size(), inlet_count);
+                 tally.particles.fluid, tally.particles.wall, tally.particles.ghost, tally.particles.inlet);
   }
   return result;
 }

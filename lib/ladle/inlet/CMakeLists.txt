@@ -1,1 +1,2 @@
-target_sources(ladle_core PRIVATE gate_inlet.cpp)
+# SPDX-License-Identifier: MIT
+ladle_module(inlet SOURCES gate_inlet.cpp DEPS core neighbors particles physics boundary)

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "ladle/io/case_config.hpp"
+#include "ladle/core/case_types.hpp"
 #include "ladle/boundary/ghost_update.hpp"
 #include "ladle/neighbors/sph_source.hpp"
 #include "ladle/particles/particle_store.hpp"

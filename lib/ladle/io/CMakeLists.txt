@@ -1,1 +1,4 @@
-target_sources(ladle_core PRIVATE case_config.cpp point_cloud.cpp state_file.cpp)
+# SPDX-License-Identifier: MIT
+# io: the TOML case file, VTK XML point and image files, state files.
+ladle_module(io SOURCES case_config.cpp case_keys.cpp point_cloud.cpp state_file.cpp DEPS core
+  PRIVATE_LIBS tomlplusplus::tomlplusplus ${VTK_LIBRARIES})

@@ -3,99 +3,21 @@
 /// The case file: one TOML file drives ladle-mesh, ladle-solve and ladle-post.
 /// Everything is converted to SI on reading; docs/case-format.md documents every key.
 /// Unknown keys, missing required keys and impossible values are InputErrors naming the key.
+/// The keys, their units, ranges, defaults and documentation are one table: io/case_keys.hpp.
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ladle/core/case_types.hpp"
 #include "ladle/core/types.hpp"
 
 namespace ladle {
 
-/// 2D runs cut the 3D mold with an axis-aligned plane. The cut's in-plane coordinates become
-/// the run's (x, y): plane normal z -> (x, y); normal y -> (x, z); normal x -> (y, z).
-struct SlicePlane {
-  int normal_axis = 2;  ///< 0 = x, 1 = y, 2 = z
-  Real offset = 0.0;    ///< m, position of the plane along its normal axis
-
-  /// In-plane axes (u, v) of the 3D coordinates for this plane.
-  std::array<int, 2> in_plane_axes() const {
-    if (normal_axis == 2) return {0, 1};
-    if (normal_axis == 1) return {0, 2};
-    return {1, 2};
-  }
-  /// 3D point -> 2D run coordinates (u, v, 0).
-  Vec3 project(const Vec3& p) const {
-    auto a = in_plane_axes();
-    return Vec3(p[a[0]], p[a[1]], 0.0);
-  }
-  /// 2D run coordinates -> 3D point on the plane.
-  Vec3 lift(const Vec3& q) const {
-    auto a = in_plane_axes();
-    Vec3 p = Vec3::Zero();
-    p[a[0]] = q.x();
-    p[a[1]] = q.y();
-    p[normal_axis] = offset;
-    return p;
-  }
-};
-
-enum class KernelChoice { CubicSpline, WendlandC2 };
-enum class WallCondition { FreeSlip, NoSlip };
-enum class GateShape { Rectangle, Circle };
-enum class ScheduleKind { Velocity, FlowRate, Table };
-
-/// How Type II ghosts get their pressure from the detecting point A'.
-enum class GhostPressure {
-  Mirror,       ///< p_A = p_A', Eq. (13) of the seed paper as printed
-  Hydrostatic,  ///< p_A = p_A' + rho_A' g . (x_A - x_A'): keeps still water still near floors
-};
-
-/// Laminar viscous term of Eq. (7). Morris is the default: the strain-rate form nests two first
-/// derivatives and decouples odd and even particle rows (12 % L2 error on plane Poiseuille flow
-/// at 16 particles across, against 1.7 % for Morris; docs/validation.md).
-enum class ViscosityModel {
-  StrainRate,  ///< mu eps^{ab} / rho^2 pair sum with the shear strain rate (Eq. (7), Liu & Liu 2003)
-  Morris,      ///< Morris, Fox & Zhu (1997) Eq. (8): one pass, the usual choice for channel flows
-};
-
-/// A pour schedule: the gate's normal speed over time.
-struct FlowSchedule {
-  ScheduleKind kind = ScheduleKind::Velocity;
-  Real velocity = 0.0;    ///< m/s, for kind Velocity
-  Real flow_rate = 0.0;   ///< m3/s (3D) or m2/s (2D, per unit depth), for kind FlowRate
-  std::vector<std::pair<Real, Real>> table;  ///< (time s, velocity m/s), linear in between, for Table
-
-  /// Normal speed at time t for a gate of the given open area (m2 in 3D, m in 2D).
-  Real speed(Real t, Real gate_area) const;
-  /// Integral of speed from 0 to t (m), exact for the piecewise-linear table.
-  Real distance(Real t, Real gate_area) const;
-};
-
-/// A gate (inlet): a planar patch on the mold surface, through which the metal enters.
-struct Gate {
-  std::string name;
-  Vec3 centre = Vec3::Zero();         ///< m, on the mold surface (3D coordinates)
-  Vec3 normal = Vec3::UnitZ();        ///< unit, pointing into the cavity
-  GateShape shape = GateShape::Rectangle;
-  Real width = 0.0;                   ///< m, rectangle side along `width_direction`, or circle diameter
-  Real length = 0.0;                  ///< m, rectangle side along normal x width_direction
-  Vec3 width_direction = Vec3::UnitX();  ///< unit, in the gate plane
-  FlowSchedule schedule;
-};
-
-/// A vent: air in a dry region touching this box escapes, so it is not an entrapped pore.
-struct Vent {
-  std::string name;
-  Vec3 min = Vec3::Zero(), max = Vec3::Zero();  ///< m, 3D coordinates
-};
-
-/// A block of fluid at rest at the start (dam breaks, still water).
-struct FluidBlock {
-  std::string name;
-  Vec3 min = Vec3::Zero(), max = Vec3::Zero();  ///< m, 3D coordinates
-};
-
+/// The member initializers are the case file's defaults: the key table reads a key's fixed default
+/// from a default-constructed CaseConfig, so they are written nowhere else. The initializers of
+/// dimension, dx, end_time and output_interval serve configs built in code only: in a case file
+/// these are required or computed (output_interval = (end - start) / 50).
 struct CaseConfig {
   std::filesystem::path case_file;   ///< as given
   std::string name;

@@ -1,1 +1,3 @@
-# sources of ladle/kernels are added here
+# SPDX-License-Identifier: MIT
+# kernels: header-only smoothing kernels.
+ladle_module(kernels DEPS core)

@@ -1,1 +1,2 @@
-target_sources(ladle_core PRIVATE cell_grid.cpp)
+# SPDX-License-Identifier: MIT
+ladle_module(neighbors SOURCES cell_grid.cpp DEPS core)

@@ -1,1 +1,2 @@
-target_sources(ladle_core PRIVATE particle_store.cpp)
+# SPDX-License-Identifier: MIT
+ladle_module(particles SOURCES particle_store.cpp DEPS core)

@@ -1,1 +1,3 @@
-# sources of ladle/physics are added here
+# SPDX-License-Identifier: MIT
+# physics: header-only terms of the seed paper's equations.
+ladle_module(physics DEPS core neighbors)

@@ -14,22 +14,24 @@
 namespace ladle {
 
 struct TaitEos {
+  /// The exponent of Eq. (11). A constant, not a setting: pressure() multiplies r^7 out.
+  static constexpr double gamma = 7.0;
   double rho0 = 1000.0;
   double c0 = 40.0;
-  double gamma = 7.0;
-  double p0 = 1000.0 * 40.0 * 40.0 / 7.0;
+  double p0 = 1000.0 * 40.0 * 40.0 / gamma;
   double min_pressure = -std::numeric_limits<double>::infinity();  ///< Pa, -tension_limit * p0
 
   /// tension_limit: the largest tension as a fraction of p0; infinity = Eq. (11) unbounded.
   TaitEos(double reference_density, double sound_speed,
           double tension_limit = std::numeric_limits<double>::infinity())
-      : rho0(reference_density), c0(sound_speed), p0(reference_density * sound_speed * sound_speed / 7.0),
+      : rho0(reference_density), c0(sound_speed), p0(reference_density * sound_speed * sound_speed / gamma),
         min_pressure(-tension_limit * p0) {}
 
   double pressure(double rho) const {
     const double r = rho / rho0;
     const double r2 = r * r;
-    const double r7 = r2 * r2 * r2 * r;  // gamma = 7 without std::pow in the hot loop
+    const double r7 = r2 * r2 * r2 * r;  // r^gamma without std::pow in the hot loop
+    static_assert(gamma == 7.0, "pressure() multiplies out r^7");
     const double p = p0 * (r7 - 1.0);
     return p < min_pressure ? min_pressure : p;
   }

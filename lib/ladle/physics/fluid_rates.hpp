@@ -21,8 +21,7 @@
 #include <vector>
 
 #include "ladle/core/thread_partition.hpp"
-#include "ladle/integrate/solver_settings.hpp"
-#include "ladle/io/case_config.hpp"
+#include "ladle/core/case_types.hpp"
 #include "ladle/neighbors/sph_source.hpp"
 #include "ladle/physics/artificial_viscosity.hpp"
 #include "ladle/physics/lennard_jones.hpp"

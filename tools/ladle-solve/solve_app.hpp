@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// ladle-solve as a library call: reads the mesher's output, runs the Simulation to the end
-/// time (or until the cavity is full), and writes snapshots, the .pvd index, log.csv,
-/// leaks.csv, case.resolved.toml and run_summary.json into the case's run folder.
+/// ladle-solve's run loop: reads the mesher's output, runs the Simulation to the end time (or
+/// until the cavity is full), and writes snapshots, the .pvd index, log.csv, leaks.csv,
+/// case.resolved.toml and run_summary.json into the case's run folder.
 ///
 /// Checkpoints (issue 7): every [checkpoint] wall_interval of wall time and time_interval of
 /// simulated time, on Ctrl-C and at the end, the full restart state goes to
@@ -37,6 +37,6 @@ struct RunResult {
 
 /// Runs a case whose mesh (config.mesh_dir()) exists. Throws InputError for bad input and
 /// InstabilityError (after writing diagnostic.vtp) when the run blows up.
-RunResult run_case(const CaseConfig& config, const RunOptions& options = {});
+RunResult solve_case(const CaseConfig& config, const RunOptions& options = {});
 
 }  // namespace ladle

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The solver's view of a case: everything in SI and in run coordinates (2D: x-y plane).
+#include <string>
+#include <vector>
+
+#include "ladle/core/case_types.hpp"
+#include "ladle/io/case_config.hpp"
+#include "ladle/io/point_cloud.hpp"
+
+namespace ladle {
+
+/// The case file's defaults (a default-constructed CaseConfig): the one source of every
+/// default, for settings built in code (tests, benchmarks) as for those read from a case.
+const CaseConfig& case_defaults();
+
+/// Settings built in code start from the case file's defaults, except where a solver-level
+/// default is handier: a 2D run of dx = 1 mm with gravity along -y (the run's vertical).
+struct SolverSettings {
+  int dimension = 2;
+  Real dx = 1e-3;
+  Real h = case_defaults().h_ratio * dx;
+  KernelChoice kernel = case_defaults().kernel;
+  Real rho0 = case_defaults().density;
+  Real sound_speed = case_defaults().sound_speed;
+  Real viscosity = case_defaults().viscosity;  ///< dynamic, Pa s
+  Vec3 gravity = Vec3(0, -9.81, 0);
+  WallCondition wall = case_defaults().wall;
+  GhostPressure ghost_pressure = case_defaults().ghost_pressure;
+  ViscosityModel viscosity_model = case_defaults().viscosity_model;
+  Real lj_r0 = case_defaults().lj_r0_ratio * dx;
+  Real lj_b0 = case_defaults().lj_b0, lj_a = case_defaults().lj_a, lj_b = case_defaults().lj_b;
+  Real alpha = case_defaults().alpha_viscosity, beta = case_defaults().beta_viscosity;
+  Real eta_ratio = case_defaults().eta_ratio;
+  /// largest fluid tension as a fraction of p0 = rho0 c^2 / 7; inf = none
+  Real tension_limit = case_defaults().tension_limit;
+  /// delta of Molteni & Colagrossi (2009); 0 = the paper's scheme alone
+  Real density_diffusion = case_defaults().density_diffusion;
+  Real cfl = case_defaults().cfl;
+  int periodic_axis = -1;
+  Real periodic_lo = 0.0, periodic_hi = 0.0;  ///< m, along periodic_axis
+  Real start_time = case_defaults().start_time;
+  Real end_time = case_defaults().end_time;
+  Real max_density_deviation = case_defaults().max_density_deviation;
+  Real min_time_step = case_defaults().min_time_step;
+  std::vector<Gate> gates;  ///< in 3D coordinates, as in the case
+
+  /// From a case: projects gravity to the slice plane in 2D, converts ratios to lengths.
+  static SolverSettings from_case(const CaseConfig& c);
+  /// Whether the laminar term needs the shear strain rate (the strain-rate model only).
+  bool needs_strain() const { return viscosity > 0 && viscosity_model == ViscosityModel::StrainRate; }
+  /// A periodic run's period: the fluid lattice's extent along the axis (from the mesh's fluid
+  /// particles, each standing for a cell of dx). No-op without a periodic axis.
+  void set_period_from_mesh(const PointCloud& mesh, const std::string& mesh_file);
+  /// Throws InputError when the mesh was sampled at another dx or dimension than these
+  /// settings (the case changed without meshing again). Meshes without the metadata pass.
+  void check_mesh(const PointCloud& mesh, const std::string& mesh_file) const;
+};
+
+}  // namespace ladle

@@ -1,0 +1,427 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/integrate/stepper.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "ladle/boundary/ghost_update.hpp"
+#include "ladle/core/thread_partition.hpp"
+#include "ladle/kernels/cubic_spline.hpp"
+#include "ladle/kernels/wendland_c2.hpp"
+#include "ladle/physics/eos_tait.hpp"
+#include "ladle/physics/fluid_rates.hpp"
+
+namespace ladle {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Inside a parallel region: body(i) for this thread's share of [0, n) in `partition`.
+template <class F>
+void for_share(const ThreadPartition& partition, size_t n, F&& body) {
+  const auto share = partition.range(n, omp_get_thread_num(), omp_get_num_threads());
+  for (size_t i = share.first; i < share.second; ++i) body(i);
+}
+
+/// 1/rho and p/rho^2 of a source, once per step (the fluid's come out of the predictor).
+void reciprocals(const std::vector<Real>& rho, const std::vector<Real>& p, std::vector<Real>& inv,
+                 std::vector<Real>& p_rho2) {
+  const size_t m = rho.size();
+  inv.resize(m);
+  p_rho2.resize(m);
+  for (size_t k = 0; k < m; ++k) {  // serial: a stream, not worth a synchronisation
+    inv[k] = 1.0 / rho[k];
+    p_rho2[k] = p[k] / (rho[k] * rho[k]);
+  }
+}
+
+/// eta^2 / h^2 of the Morris denominator and of the density diffusion (Molteni & Colagrossi
+/// 2009 write eta = 0.1 h). The fused rate loop shares one 1/(r^2 + eta^2) among them and
+/// Eq. (10), so it runs where artificial_viscosity_eta = 0.1 too.
+constexpr double kEta2PerH2 = 0.01;
+
+template <class Kernel, int D, bool Periodic>
+class PhasedStepper final : public Stepper {
+ public:
+  PhasedStepper(Domain& domain, const WallGuard& guard, RankExchange& ranks);
+  void step(Domain& domain, Real dt_cap) override;
+  size_t memory_bytes() const override;
+  std::string_view rate_loop() const override { return fused_ ? "fused" : "two_pass"; }
+
+ private:
+  void sort(Domain& dm);
+  void predict(Domain& dm);
+  void ghosts(Domain& dm);
+  void rates(Domain& dm);
+  void choose_dt(Domain& dm, Real dt_cap);
+  void kick_drift(Domain& dm);
+  void inlets(Domain& dm);
+  [[noreturn]] void fail(const Domain& dm, size_t i, const std::string& what) const;
+  SphSource fluid_source(const Domain& dm) const;
+  /// Counts a put-back, flags a leak.
+  int guard_particle(FluidParticles& f, size_t i);
+
+  // Chosen once from the settings.
+  const SolverSettings s_;
+  const Kernel kernel_;
+  const TaitEos eos_;
+  const Real volume_;
+  MomentumParameters mp_;
+  DensityDiffusion diffusion_;
+  GhostUpdateParameters gp_;
+  bool fused_ = true;
+  const WallGuard& guard_;
+  RankExchange& ranks_;
+
+  // Derived each step from the domain; never saved.
+  CellGrid fluid_grid_, ghost_grid_, wall_grid_, inlet_grid_;
+  // 3D: the fluid again, in support-size cells with a 3^3 stencil, for the ghosts' Shepard
+  // sums: 27 cells to walk instead of 125 for 1.7 times the candidates, 20 % less ghost time in
+  // the casting fill (in 2D, 9 cells against 25, no gain: the fluid grid serves).
+  static constexpr bool kShepardGrid = D == 3 && !Periodic;
+  CellGrid shepard_grid_;
+  CellGrid& ghost_search_grid() { return kShepardGrid ? shepard_grid_ : fluid_grid_; }
+  std::vector<std::uint32_t> ghosts_near_fluid_;  ///< scratch of the ghost update
+  GhostCells ghost_cells_;  ///< the ghosts' cells in the grid their Shepard sums search (fixed)
+  // Inlet particles as a neighbour source, in their grid's order: rho, p from the fluid ahead.
+  std::vector<Real> inlet_rho_, inlet_p_, inlet_m_;
+  std::vector<int> inlet_gate_;
+  std::vector<std::array<Real, 6>> inlet_strain_;
+  std::vector<Vec3> inlet_x_, inlet_v_;
+  std::vector<std::uint8_t> leaving_;  ///< leak flags, per fluid particle
+  ThreadPartition partition_;  ///< the fluid's split among the threads, kept by every per-particle loop
+  std::vector<Real> fluid_inv_rho_, fluid_p_rho2_, ghost_inv_rho_, ghost_p_rho2_, inlet_inv_rho_, inlet_p_rho2_;
+  long long contacts_ = 0;  ///< this step's put-backs
+  double vmax2_ = 0.0, amax2_ = 0.0;
+};
+
+template <class Kernel, int D, bool Periodic>
+PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& guard, RankExchange& ranks)
+    : s_(dm.settings),
+      kernel_(s_.h, D),
+      eos_(s_.rho0, s_.sound_speed, s_.tension_limit),
+      volume_(dm.particle_volume()),
+      guard_(guard),
+      ranks_(ranks) {
+  const SolverSettings& s = s_;
+  mp_.gravity = s.gravity;
+  mp_.viscosity = s.viscosity;
+  mp_.sound_speed = s.sound_speed;
+  mp_.model = s.viscosity_model;
+  mp_.av = ArtificialViscosity{s.alpha, s.beta, s.h, std::pow(s.eta_ratio * s.h, 2)};
+  mp_.lj = LennardJones{s.lj_r0, s.lj_b0, s.lj_a, s.lj_b};
+  mp_.eta2 = kEta2PerH2 * s.h * s.h;
+  diffusion_ = DensityDiffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, kEta2PerH2 * s.h * s.h,
+                                s.rho0 * s.gravity / (s.sound_speed * s.sound_speed)};
+  gp_ = GhostUpdateParameters{s.wall, s.ghost_pressure, s.gravity, 0.05};
+  gp_.skip_unseen = !s.needs_strain();
+  auto close = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
+  fused_ = !s.needs_strain() && close(mp_.eta2, mp_.av.eta2) &&
+           (diffusion_.coefficient == 0.0 || close(mp_.eta2, diffusion_.eta2));
+
+  // Half-support cells with a 5^d stencil: about 1.7 (3D) / 1.4 (2D) times fewer candidates
+  // than support-size cells with 3^d. The Lennard-Jones walls act only within r0 < h: cells
+  // of h with a 3^d stencil.
+  for (CellGrid* g : {&fluid_grid_, &ghost_grid_, &inlet_grid_}) g->configure(dm.lo, dm.hi, s.h, D, s.periodic_axis, 2);
+  wall_grid_.configure(dm.lo, dm.hi, std::max(s.h, s.lj_r0), D, s.periodic_axis, 1);
+  if (kShepardGrid) shepard_grid_.configure(dm.lo, dm.hi, 2.0 * s.h, D, -1, 1);
+
+  // Ghosts and walls never move: sort them by cell once so their sums read memory in order.
+  ghost_grid_.build(dm.ghosts.x);
+  dm.reorder_ghosts(ghost_grid_.order());
+  ghost_grid_.build(dm.ghosts.x);
+  wall_grid_.build(dm.walls.x);
+  // Static grids, marked once: a fluid particle away from the mold skips their stencils.
+  ghost_grid_.mark_stencils_with_particles();
+  wall_grid_.mark_stencils_with_particles();
+  ghost_cells_.assign(ghost_search_grid(), dm.ghosts);
+}
+
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
+  // Each phase adds its wall time to the domain's per-phase totals (run_summary.json).
+  auto timed = [](double& total, auto&& phase) {
+    const auto t0 = Clock::now();
+    phase();
+    total += seconds_since(t0);
+  };
+  PhaseTimes& times = dm.times;
+  timed(times.sort, [&] { sort(dm); });
+  timed(times.predict, [&] { predict(dm); });
+  ranks_.exchange_halo(dm);
+  timed(times.ghosts, [&] { ghosts(dm); });
+  timed(times.rates, [&] { rates(dm); });
+  timed(times.integrate, [&] {
+    choose_dt(dm, dt_cap);
+    kick_drift(dm);
+  });
+  ranks_.migrate(dm);
+  timed(times.inlet, [&] { inlets(dm); });
+}
+
+/// Counting sort of the fluid by cell, its arrays permuted to match; the inlet layers placed
+/// from each gate's travelled distance (section 2.4) and sorted by their grid.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::sort(Domain& dm) {
+  partition_.rebalance(omp_get_max_threads());  // from the last step's rate loop
+  fluid_grid_.build(dm.fluid.x);
+  dm.fluid.permute(fluid_grid_.order(), &partition_);
+  fluid_grid_.set_identity_order();  // the permuted particles are in cell order: no second sort
+
+  place_inlet_particles(dm.gates, dm.time, dm.inlet);
+  const size_t ni = dm.inlet.size();
+  inlet_rho_.assign(ni, s_.rho0);
+  inlet_p_.assign(ni, 0.0);
+  inlet_m_.assign(ni, s_.rho0 * volume_);
+  if (dm.fluid.with_strain) inlet_strain_.assign(ni, {0, 0, 0, 0, 0, 0});
+  inlet_grid_.build(dm.inlet.x);
+  const auto& order = inlet_grid_.order();
+  inlet_x_.resize(order.size());
+  inlet_v_.resize(order.size());
+  inlet_gate_.resize(order.size());
+  for (size_t k = 0; k < order.size(); ++k) {
+    inlet_x_[k] = dm.inlet.x[order[k]];
+    inlet_v_[k] = dm.inlet.v[order[k]];
+    inlet_gate_[k] = dm.inlet.gate[order[k]];
+  }
+  inlet_grid_.set_identity_order();
+}
+
+/// Values at integer time n from the half step and the last step's rates, Eq. (12) leapfrog
+/// (after the sort, so that v, rho and p need no reordering); 1/rho and p/rho^2 once per
+/// particle per step for the Shepard sums and the rate loop.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::predict(Domain& dm) {
+  FluidParticles& f = dm.fluid;
+  const size_t n = f.size();
+  const double half_prev = 0.5 * dm.dt_prev;
+  fluid_inv_rho_.resize(n);
+  fluid_p_rho2_.resize(n);
+#pragma omp parallel if (n > kParallelStream)
+  for_share(partition_, n, [&](size_t i) {
+    f.v[i] = f.v_half[i] + half_prev * f.a[i];
+    const double rho = f.rho_half[i] + half_prev * f.drho[i];
+    const double p = eos_.pressure(rho);
+    f.rho[i] = rho;
+    f.p[i] = p;
+    fluid_inv_rho_[i] = 1.0 / rho;
+    fluid_p_rho2_[i] = p / (rho * rho);
+  });
+}
+
+template <class Kernel, int D, bool Periodic>
+SphSource PhasedStepper<Kernel, D, Periodic>::fluid_source(const Domain& dm) const {
+  const FluidParticles& f = dm.fluid;
+  return SphSource{&fluid_grid_,  f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(),
+                   f.with_strain ? f.strain.data() : nullptr, nullptr, fluid_inv_rho_.data(), fluid_p_rho2_.data()};
+}
+
+/// Type II ghosts from their detecting points, Eqs. (13)-(15); inlet particles carry the
+/// pressure of the fluid in front of their gate (inlet/gate_inlet.hpp).
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::ghosts(Domain& dm) {
+  const SphSource fluid_src = fluid_source(dm);
+  // The grid the ghosts search, marked so that ghosts far from the fluid skip their sums.
+  CellGrid& shepard_grid = ghost_search_grid();
+  if (kShepardGrid) shepard_grid.build(dm.fluid.x);
+  shepard_grid.mark_stencils_with_particles();
+  SphSource shepard_src = fluid_src;
+  shepard_src.grid = &shepard_grid;
+  update_ghosts(kernel_, dm.ghosts, 0, dm.ghosts.size(), shepard_src, fluid_grid_, eos_, gp_, &ghosts_near_fluid_,
+                &ghost_cells_);
+  update_inlet_pressure(kernel_, dm.gates, inlet_gate_.data(), inlet_x_.data(), inlet_x_.size(), fluid_src,
+                        fluid_grid_, eos_, s_.gravity, volume_, inlet_rho_.data(), inlet_p_.data(), inlet_m_.data());
+}
+
+/// Eq. (6), strain rate, Eq. (7) with Eqs. (9), (10), (16): the fused one-pass loop, or the
+/// two-pass loops where the strain rate is needed (chosen at start-up).
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::rates(Domain& dm) {
+  FluidParticles& f = dm.fluid;
+  GhostParticles& g = dm.ghosts;
+  reciprocals(g.rho, g.p, ghost_inv_rho_, ghost_p_rho2_);
+  reciprocals(inlet_rho_, inlet_p_, inlet_inv_rho_, inlet_p_rho2_);
+  const SphSource ghost_src{&ghost_grid_, g.x.data(), g.v.data(), g.rho.data(), g.p.data(), g.m.data(),
+                            g.strain.empty() ? nullptr : g.strain.data(), g.active.data(), ghost_inv_rho_.data(),
+                            ghost_p_rho2_.data()};
+  const SphSource inlet_src{&inlet_grid_, inlet_x_.data(), inlet_v_.data(), inlet_rho_.data(), inlet_p_.data(),
+                            inlet_m_.data(), inlet_strain_.empty() ? nullptr : inlet_strain_.data(), nullptr,
+                            inlet_inv_rho_.data(), inlet_p_rho2_.data()};
+  const std::array<SphSource, 3> sources{fluid_source(dm), ghost_src, inlet_src};
+  const SphTargets ft{&fluid_grid_, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr};
+  if (fused_) {
+    fused_rates<D, Periodic>(kernel_, ft, 0, f.size(), sources, &wall_grid_, dm.walls.x.data(), mp_, diffusion_,
+                             f.drho.data(), f.a.data(), partition_);
+    return;
+  }
+  const bool need_strain = s_.needs_strain();
+  density_rate_and_strain(kernel_, ft, 0, f.size(), sources, f.drho.data(), need_strain ? f.strain.data() : nullptr,
+                          diffusion_);
+  if (need_strain && g.size() > 0) {
+    const SphTargets gt{&fluid_grid_, g.x.data(), g.v.data(), g.rho.data(), g.p.data(), g.m.data(), g.active.data()};
+    density_rate_and_strain(kernel_, gt, 0, g.size(), sources, nullptr, g.strain.data());
+  }
+  acceleration(kernel_, ft, f.strain.data(), 0, f.size(), sources, &wall_grid_, dm.walls.x.data(), mp_, f.a.data());
+}
+
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::fail(const Domain& dm, size_t i, const std::string& what) const {
+  std::ostringstream o;
+  o << "instability at step " << dm.steps << ", t = " << dm.time << " s: " << what << " (fluid particle id "
+    << dm.fluid.id[i] << ", position " << dm.fluid.x[i].transpose() << " m)";
+  throw InstabilityError(o.str());
+}
+
+/// Corrector for time n, the diagnostics and the instability guard, then the step from the
+/// CFL, force and viscous criteria (the binding one is recorded); global over the ranks.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
+  FluidParticles& f = dm.fluid;
+  const size_t n = f.size();
+  const double half_prev = 0.5 * dm.dt_prev;
+  const double rho0 = s_.rho0;
+  double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
+  long bad = -1;
+#pragma omp parallel if (n > kParallelStream) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
+  for_share(partition_, n, [&](size_t i) {
+    f.v[i] = f.v_half[i] + half_prev * f.a[i];
+    f.rho[i] = f.rho_half[i] + half_prev * f.drho[i];
+    const double v2 = f.v[i].squaredNorm();
+    vmax2 = std::max(vmax2, v2);
+    amax2 = std::max(amax2, f.a[i].squaredNorm());
+    dev = std::max(dev, std::abs(f.rho[i] - rho0) / rho0);
+    ke += 0.5 * f.m[i] * v2;
+    if (!std::isfinite(v2) || !std::isfinite(f.rho[i]) || !std::isfinite(f.a[i].squaredNorm())) {
+#pragma omp critical
+      bad = long(i);
+    }
+  });
+  vmax2 = ranks_.max(vmax2);
+  amax2 = ranks_.max(amax2);
+  StepDiagnostics& dg = dm.diagnostics;
+  dg.kinetic_energy = ranks_.sum(ke);
+  dg.max_speed = std::sqrt(vmax2);
+  dg.max_density_deviation = ranks_.max(dev);
+  dg.max_acceleration = std::sqrt(amax2);
+  if (bad >= 0) fail(dm, size_t(bad), "non-finite velocity, density or acceleration");
+  if (dev > s_.max_density_deviation) {
+    size_t worst = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (std::abs(f.rho[i] - rho0) > std::abs(f.rho[worst] - rho0)) worst = i;
+    std::ostringstream o;
+    o << "density deviation " << dev * 100 << " % exceeds max_density_deviation " << s_.max_density_deviation * 100
+      << " %";
+    fail(dm, worst, o.str());
+  }
+
+  double vmax_inlet = 0.0;
+  for (const auto& g : dm.gates) vmax_inlet = std::max(vmax_inlet, g.speed(dm.time));
+  const double vmax = std::max(dg.max_speed, vmax_inlet);
+  const double dt_cfl = s_.cfl * s_.h / (s_.sound_speed + vmax);
+  const double dt_force = amax2 > 0 ? 0.25 * std::sqrt(s_.h / std::sqrt(amax2)) : 1e300;
+  const double nu = s_.viscosity / s_.rho0;
+  const double dt_visc = nu > 0 ? 0.125 * s_.h * s_.h / nu : 1e300;
+  double dt = dt_cfl;
+  TimeStepLimit limit = TimeStepLimit::Cfl;
+  if (dt_force < dt) { dt = dt_force; limit = TimeStepLimit::Force; }
+  if (dt_visc < dt) { dt = dt_visc; limit = TimeStepLimit::Viscous; }
+  if (dt_cap < dt) { dt = dt_cap; limit = TimeStepLimit::Output; }
+  dm.dt = ranks_.min(dt);
+  dm.limit = limit;
+  if (dm.dt < s_.min_time_step && limit != TimeStepLimit::Output) {
+    size_t worst = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (f.a[i].squaredNorm() > f.a[worst].squaredNorm()) worst = i;
+    fail(dm, worst,
+         "time step " + std::to_string(dm.dt) + " s below min_time_step (limit: " + std::string(limit_name(limit)) + ")");
+  }
+}
+
+template <class Kernel, int D, bool Periodic>
+int PhasedStepper<Kernel, D, Periodic>::guard_particle(FluidParticles& f, size_t i) {
+  const WallContact c = guard_.check(f.x[i], f.v_half[i], f.v[i]);
+  leaving_[i] = c == WallContact::Leak;
+  return c == WallContact::PutBack;
+}
+
+/// Kick and drift, and in the same pass the wall guard's test; the removals (rare) follow in
+/// `inlets`, after the particles the gates release have had the same test.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) {
+  FluidParticles& f = dm.fluid;
+  const size_t n = f.size();
+  const double dt = dm.dt;
+  const double half = 0.5 * dt;
+  leaving_.resize(n);
+  long long contacts = 0;
+#pragma omp parallel if (n > kParallelStream) reduction(+ : contacts)
+  for_share(partition_, n, [&](size_t i) {
+    f.v_half[i] = f.v[i] + half * f.a[i];
+    f.rho_half[i] = f.rho[i] + half * f.drho[i];
+    f.x[i] += dt * f.v_half[i];
+    fluid_grid_.wrap_position(f.x[i]);
+    contacts += guard_particle(f, i);
+  });
+  contacts_ = contacts;
+  dm.dt_prev = dt;
+  dm.time += dt;
+  ++dm.steps;
+}
+
+/// Each gate's layers that have moved dx past their place become fluid (section 2.4) and get
+/// the wall guard's test; then the flagged leaks are removed and recorded.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::inlets(Domain& dm) {
+  FluidParticles& f = dm.fluid;
+  const size_t n = f.size();
+  for (GateInlet& gate : dm.gates)
+    advance_gate(gate, dm.time - dm.dt, dm.dt, [&](const Vec3& x, const Vec3& vel) { dm.add_fluid(x, vel); });
+  const size_t nl = f.size();
+  leaving_.resize(nl);
+  for (size_t i = n; i < nl; ++i) contacts_ += guard_particle(f, i);
+  dm.wall_contacts += contacts_;
+  for (size_t i = nl; i-- > 0;) {
+    if (!leaving_[i]) continue;
+    dm.leaks.push_back(Leak{dm.time, f.id[i], f.x[i], f.v_half[i]});
+    f.swap_remove(i);
+  }
+}
+
+template <class Kernel, int D, bool Periodic>
+size_t PhasedStepper<Kernel, D, Periodic>::memory_bytes() const {
+  auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  size_t b = 0;
+  for (const CellGrid* g : {&fluid_grid_, &ghost_grid_, &wall_grid_, &inlet_grid_, &shepard_grid_})
+    b += g->memory_bytes();
+  b += c(inlet_rho_) + c(inlet_p_) + c(inlet_m_) + c(inlet_strain_) + c(inlet_x_) + c(inlet_v_) + c(leaving_) +
+       c(ghosts_near_fluid_) + ghost_cells_.memory_bytes();
+  for (const auto* v : {&fluid_inv_rho_, &fluid_p_rho2_, &ghost_inv_rho_, &ghost_p_rho2_, &inlet_inv_rho_,
+                        &inlet_p_rho2_})
+    b += c(*v);
+  return b + guard_.memory_bytes();
+}
+
+template <class Kernel>
+std::unique_ptr<Stepper> make_for_kernel(Domain& dm, const WallGuard& guard, RankExchange& ranks) {
+  const bool periodic = dm.settings.periodic_axis >= 0;
+  if (dm.settings.dimension == 2) {
+    if (periodic) return std::make_unique<PhasedStepper<Kernel, 2, true>>(dm, guard, ranks);
+    return std::make_unique<PhasedStepper<Kernel, 2, false>>(dm, guard, ranks);
+  }
+  if (periodic) return std::make_unique<PhasedStepper<Kernel, 3, true>>(dm, guard, ranks);
+  return std::make_unique<PhasedStepper<Kernel, 3, false>>(dm, guard, ranks);
+}
+
+}  // namespace
+
+std::unique_ptr<Stepper> make_stepper(Domain& dm, const WallGuard& guard, RankExchange& ranks) {
+  if (dm.settings.kernel == KernelChoice::CubicSpline) return make_for_kernel<CubicSpline>(dm, guard, ranks);
+  return make_for_kernel<WendlandC2>(dm, guard, ranks);
+}
+
+}  // namespace ladle

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The time step of the seed paper's weakly compressible SPH with the composite wall, built
+/// once from the resolved settings: `make_stepper` picks the kernel, the dimension and the
+/// periodic minimum image, the rate loop and every constant of the physics, and the step
+/// never re-decides them. Phases (leapfrog, Eq. (12), Liu & Liu 2003 section 4.4.3):
+///   sort        fluid into cells (section 2.5), inlet layers placed and sorted
+///   predict     v_n, rho_n from the half step and the last step's rates; p from Eq. (11)
+///               -> RankExchange::exchange_halo
+///   ghosts      Type II ghosts from their detecting points, Eqs. (13)-(15); inlet pressure
+///   rates       continuity Eq. (6), momentum Eq. (7) with Eqs. (9), (10), (16)
+///   choose_dt   corrector, diagnostics, CFL / force / viscous limits -> RankExchange::min, max, sum
+///   kick_drift  kick, drift and the wall guard's put-back and leak test
+///               -> RankExchange::migrate
+///   inlets      gates advance, full layers turn into fluid (section 2.4), leaks are removed
+#include <memory>
+#include <stdexcept>
+#include <string_view>
+
+#include "ladle/boundary/wall_guard.hpp"
+#include "ladle/domain/domain.hpp"
+#include "ladle/integrate/rank_exchange.hpp"
+
+namespace ladle {
+
+/// Raised by the instability guard; the caller writes a diagnostic snapshot and exits non-zero.
+struct InstabilityError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  /// Advances the domain by one step; `dt_cap` bounds the step (to land on output times).
+  virtual void step(Domain& domain, Real dt_cap) = 0;
+  /// Bytes held by the grids and scratch (container capacities).
+  virtual size_t memory_bytes() const = 0;
+  /// The rate loop chosen at start-up: "fused" (one pass over the neighbours, the default
+  /// settings) or "two_pass" (the strain-rate viscosity, or an artificial-viscosity eta other
+  /// than the one the fused loop shares with the Morris and diffusion terms).
+  virtual std::string_view rate_loop() const = 0;
+};
+
+/// Builds the step for `domain`'s settings. Sorts the domain's fixed ghosts into cell order
+/// (once). `guard` and `ranks` must outlive the stepper.
+std::unique_ptr<Stepper> make_stepper(Domain& domain, const WallGuard& guard, RankExchange& ranks);
+
+}  // namespace ladle

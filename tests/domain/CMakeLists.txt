@@ -1,0 +1,1 @@
+ladle_test(domain SOURCES test_domain.cpp)

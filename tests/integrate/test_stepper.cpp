@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// The Stepper is built once for the settings: the rate loop it chooses, and that the two
+// loops compute the same physics (the two-pass loop taken for an artificial-viscosity eta a
+// hair off the fused loop's shared 0.1 h gives the same step to rounding).
+#include <gtest/gtest.h>
+
+#include "ladle/integrate/simulation.hpp"
+#include "support/box_case.hpp"
+
+using namespace ladle;
+
+namespace {
+
+struct Tank {
+  test::BoxCase box;
+  SolverSettings s;
+  PointCloud mesh;
+  ImageGrid cavity;
+};
+
+Tank dam_break(int dimension) {
+  Tank t;
+  t.box.dimension = dimension;
+  t.box.dx = dimension == 2 ? 0.005 : 0.02;
+  const double depth = dimension == 3 ? 0.1 : 0.0;
+  t.box.hi = Vec3(0.3, 0.2, depth);
+  t.box.fluid_hi = Vec3(0.1, 0.1, depth);
+  t.s.dimension = dimension;
+  t.s.dx = t.box.dx;
+  t.s.h = 1.3 * t.box.dx;
+  t.s.sound_speed = 15;
+  t.s.gravity = Vec3(0, -9.81, 0);
+  t.s.lj_r0 = 0.25 * t.box.dx;
+  t.box.support = 2 * t.s.h;
+  t.mesh = test::make_box_particles(t.box);
+  t.cavity = test::make_box_cavity(t.box);
+  return t;
+}
+
+}  // namespace
+
+TEST(Stepper, ChoosesTheRateLoopOnceFromTheSettings) {
+  Tank t = dam_break(2);
+  EXPECT_EQ(Simulation(t.s, t.mesh, &t.cavity).rate_loop(), "fused");
+  SolverSettings other_eta = t.s;
+  other_eta.eta_ratio = 0.2;
+  EXPECT_EQ(Simulation(other_eta, t.mesh, &t.cavity).rate_loop(), "two_pass");
+  SolverSettings strain = t.s;
+  strain.viscosity_model = ViscosityModel::StrainRate;
+  EXPECT_EQ(Simulation(strain, t.mesh, &t.cavity).rate_loop(), "two_pass");
+  SolverSettings no_diffusion = t.s;
+  no_diffusion.density_diffusion = 0.0;
+  EXPECT_EQ(Simulation(no_diffusion, t.mesh, &t.cavity).rate_loop(), "fused");
+}
+
+TEST(Stepper, FusedAndTwoPassLoopsAgree) {
+  for (int dimension : {2, 3}) {
+    Tank t = dam_break(dimension);
+    SolverSettings hair = t.s;
+    hair.eta_ratio = 0.1 * (1 + 1e-9);
+    Simulation fused(t.s, t.mesh, &t.cavity), two_pass(hair, t.mesh, &t.cavity);
+    ASSERT_EQ(two_pass.rate_loop(), "two_pass");
+    for (int k = 0; k < 20; ++k) {
+      fused.step();
+      two_pass.step();
+    }
+    ASSERT_EQ(fused.fluid().size(), two_pass.fluid().size());
+    double worst = 0.0;
+    for (size_t i = 0; i < fused.fluid().size(); ++i)
+      worst = std::max(worst, (fused.fluid().x[i] - two_pass.fluid().x[i]).norm());
+    EXPECT_LT(worst, 1e-9 * t.s.dx) << dimension << "D";
+    EXPECT_NEAR(fused.time(), two_pass.time(), 1e-15);
+  }
+}

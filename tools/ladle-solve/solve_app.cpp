@@ -1,0 +1,422 @@
+// SPDX-License-Identifier: MIT
+#include "solve_app.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "ladle/core/atomic_file.hpp"
+#include "ladle/core/error.hpp"
+#include "ladle/core/hash.hpp"
+#include "ladle/core/progress.hpp"
+#include "ladle/integrate/simulation.hpp"
+#include "ladle/io/point_cloud.hpp"
+#include "ladle/io/state_file.hpp"
+
+namespace ladle {
+namespace {
+
+std::string snapshot_name(int k) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "particles_%06d.vtp", k);
+  return buf;
+}
+
+double read_cavity_volume(const std::filesystem::path& report_path) {
+  std::ifstream in(report_path);
+  if (!in) return 0.0;
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    // 3D reports carry the volume, 2D ones the area of the slice (volume per unit depth).
+    for (const char* key : {"cavity_volume_m3", "cavity_area_m2"})
+      if (j.contains(key)) return j[key].get<double>();
+  } catch (const std::exception&) {
+  }
+  return 0.0;
+}
+
+constexpr const char* kCheckpointPrefix = "checkpoint_";
+constexpr const char* kCheckpointSuffix = ".state";
+
+std::string checkpoint_name(long long step) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%012lld%s", kCheckpointPrefix, step, kCheckpointSuffix);
+  return buf;
+}
+
+/// The run folder's checkpoints, newest (highest step) first.
+std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& run_dir) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  const std::string suffix(kCheckpointSuffix);
+  for (const auto& e : std::filesystem::directory_iterator(run_dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(kCheckpointPrefix, 0) == 0 && n.size() > suffix.size() &&
+        n.compare(n.size() - suffix.size(), std::string::npos, suffix) == 0)
+      found.push_back(e.path());
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.filename() > b.filename(); });
+  return found;
+}
+
+/// What a checkpoint must agree on with the case that resumes it: every setting except the
+/// end time, the stop fill fraction, the instability guard's limits (a run stopped by the guard
+/// can go on with a wider one), the thread count, the checkpoint intervals and where the files lie.
+std::uint64_t case_fingerprint(CaseConfig c) {
+  c.end_time = c.start_time + 1.0;
+  c.stop_fill_fraction = 1.0;
+  c.max_density_deviation = 1.0;
+  c.min_time_step = 0.0;
+  c.threads = 0;
+  c.checkpoint_wall_interval = c.checkpoint_time_interval = 0.0;
+  c.output_dir.clear();
+  c.mold_file.clear();
+  c.case_file.clear();
+  const std::string text = resolved_case_toml(c);
+  return fnv1a64(text.data(), text.size());
+}
+
+/// The run loop's own state, saved beside the Domain's.
+struct RunState {
+  int snapshot_index = 0;
+  double next_output = 0.0;
+  double next_checkpoint_time = 0.0;
+  std::vector<std::pair<double, std::string>> pvd;
+  std::string log;
+
+  void write(StateWriter& out) const {
+    out.put(snapshot_index);
+    out.put(next_output);
+    out.put(next_checkpoint_time);
+    out.put<std::uint64_t>(pvd.size());
+    for (const auto& [t, name] : pvd) {
+      out.put(t);
+      out.put_string(name);
+    }
+    out.put_string(log);
+  }
+  void read(StateReader& in) {
+    snapshot_index = in.get<int>();
+    next_output = in.get<double>();
+    next_checkpoint_time = in.get<double>();
+    pvd.resize(in.get<std::uint64_t>());
+    for (auto& [t, name] : pvd) {
+      t = in.get<double>();
+      name = in.get_string();
+    }
+    log = in.get_string();
+  }
+};
+
+/// One run of ladle-solve, from the mesh to run_summary.json.
+class SolveRun {
+ public:
+  SolveRun(const CaseConfig& config, const RunOptions& options);
+  RunResult run();
+
+ private:
+  void warn_sound_speed() const;
+  void remove_stale_temporaries() const;
+  void resume_from_checkpoint();
+  void start_fresh();
+  void write_checkpoint();
+  void log_line();
+  void write_leaks() const;
+  void write_snapshot();
+  /// The stop reason, or empty to go on; writes what a stop writes.
+  std::string stop_reason();
+  void checkpoint_on_schedule();
+  void show_progress();
+  nlohmann::json summary(const RunResult& r) const;
+
+  static constexpr double kEps = 1e-12;
+  const CaseConfig& config_;
+  const RunOptions& options_;
+  const std::filesystem::path run_dir_;
+  std::optional<ImageGrid> cavity_;
+  double cavity_volume_ = 0.0;
+  std::unique_ptr<Simulation> sim_;
+  std::uint64_t fingerprint_ = 0;
+  RunState state_;
+  std::ostringstream log_;
+  std::vector<std::filesystem::path> kept_;  ///< this run's checkpoints, oldest first
+  Progress progress_;
+  long long steps_at_last_ = 0;
+  double wall_at_last_ = 0.0, wall_at_checkpoint_ = 0.0;
+};
+
+SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
+    : config_(config),
+      options_(options),
+      run_dir_(config.run_dir()),
+      progress_("ladle-solve", config.end_time - config.start_time, options.log_interval_s) {
+  const auto mesh_dir = config.mesh_dir();
+  const auto mesh_file = mesh_dir / "particles.vtp";
+  // Input checks first, before any work or output: the mesh must exist, the run folder be creatable.
+  if (!std::filesystem::exists(mesh_file)) throw InputError(mesh_file.string(), "", "missing (run ladle-mesh on the case first)");
+  check_output_directory(run_dir_, config.case_file.string(), "case.output");
+  PointCloud mesh = read_vtp(mesh_file);
+  SolverSettings settings = SolverSettings::from_case(config);
+  settings.check_mesh(mesh, mesh_file.string());
+  if (std::filesystem::exists(mesh_dir / "cavity.vti")) cavity_ = read_vti(mesh_dir / "cavity.vti");
+  cavity_volume_ = read_cavity_volume(mesh_dir / "mesh_report.json");
+  ensure_writable_directory(run_dir_, config.case_file.string());
+  if (config.threads > 0) omp_set_num_threads(config.threads);
+  settings.set_period_from_mesh(mesh, mesh_file.string());
+  sim_ = std::make_unique<Simulation>(settings, mesh, cavity_ ? &*cavity_ : nullptr);
+  fingerprint_ = case_fingerprint(config);
+}
+
+// Weak compressibility needs c >= 10 |v|max: warn when the gate or free fall may exceed it.
+void SolveRun::warn_sound_speed() const {
+  double vmax = 0.0;
+  for (const auto& g : sim_->gates()) {
+    double v = g.schedule.speed(0, g.open_area);
+    for (auto& [t, vt] : g.schedule.table) v = std::max(v, vt);
+    vmax = std::max(vmax, v);
+  }
+  double height = 0.0;
+  if (cavity_) height = cavity_->spacing * std::max({cavity_->cells[0], cavity_->cells[1], cavity_->cells[2]});
+  const double fall = std::sqrt(2.0 * config_.gravity.norm() * height);
+  const double expected = std::max(vmax, fall);
+  if (config_.sound_speed < 10.0 * expected && !options_.quiet)
+    std::fprintf(stderr,
+                 "ladle-solve: warning: sound speed %.3g m/s is below ten times the expected top speed %.3g m/s "
+                 "(gate velocity, free fall over the mold height): density errors may exceed 1 %%\n",
+                 config_.sound_speed, expected);
+}
+
+// Temporaries of a run that was killed while writing (the atomic writes' <name>.tmp.<pid>).
+void SolveRun::remove_stale_temporaries() const {
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& e : std::filesystem::directory_iterator(run_dir_, ec))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) stale.push_back(e.path());
+  for (const auto& p : stale) std::filesystem::remove(p, ec);
+}
+
+// The newest checkpoint that reads back whole and belongs to this case and mesh.
+void SolveRun::resume_from_checkpoint() {
+  const auto existing = list_checkpoints(run_dir_);
+  if (existing.empty()) throw InputError(run_dir_.string(), "--resume", "no checkpoint to resume from (none written yet)");
+  std::string first_problem;
+  for (const auto& path : existing) {
+    try {
+      StateReader in = read_state_file(path);
+      if (in.get<std::uint64_t>() != fingerprint_)
+        throw StateFileError(
+            "written for other case settings (only end_time, stop_fill_fraction, max_density_deviation, "
+            "min_time_step, threads and [checkpoint] may change)");
+      sim_->read_state(in);
+      state_.read(in);
+      if (!in.at_end()) throw StateFileError("unexpected bytes after the state");
+      if (!options_.quiet)
+        std::fprintf(stderr, "ladle-solve: resuming from %s (t = %.6g s, step %lld)\n", path.filename().c_str(),
+                     sim_->time(), (long long)sim_->step_count());
+      kept_.push_back(path);
+      return;
+    } catch (const StateFileError& e) {
+      if (first_problem.empty()) first_problem = path.string() + ": " + e.what();
+      if (&path != &existing.back())
+        std::fprintf(stderr, "ladle-solve: warning: checkpoint %s is unusable (%s); trying the older one\n",
+                     path.filename().c_str(), e.what());
+    }
+  }
+  throw InputError(first_problem + " (no usable checkpoint to resume from)");
+}
+
+void SolveRun::start_fresh() {
+  if (!list_checkpoints(run_dir_).empty() && !options_.quiet)
+    std::fprintf(stderr,
+                 "ladle-solve: warning: %s holds checkpoints of an earlier run; starting over (--resume continues "
+                 "it), this run's first checkpoint replaces them\n",
+                 run_dir_.c_str());
+  state_.next_output = sim_->time();
+  state_.next_checkpoint_time = sim_->time() + config_.checkpoint_time_interval;
+  state_.log = "# ladle_format_version " + std::to_string(kFormatVersion) + "\n" +
+               "time_s,step,dt_s,dt_limit,fluid_count,kinetic_energy_J,max_speed_m_s,max_density_deviation,leaked,"
+               "injected_volume,scheduled_volume,wall_contacts\n";
+}
+
+void SolveRun::write_checkpoint() {
+  state_.log = log_.str();
+  StateWriter out;
+  out.put(fingerprint_);
+  sim_->write_state(out);
+  state_.write(out);
+  const auto path = run_dir_ / checkpoint_name(sim_->step_count());
+  write_state_file(path, out);
+  if (kept_.empty() || kept_.back() != path) kept_.push_back(path);
+  // Keep the newest two of this run; anything else (older ones, an earlier run's) goes.
+  while (kept_.size() > 2) kept_.erase(kept_.begin());
+  for (const auto& old : list_checkpoints(run_dir_))
+    if (std::find(kept_.begin(), kept_.end(), old) == kept_.end()) std::filesystem::remove(old);
+}
+
+void SolveRun::log_line() {
+  const auto& dg = sim_->diagnostics();
+  double inj = 0, sched = 0;
+  for (const auto& g : sim_->gates()) {
+    inj += g.injected_volume();
+    sched += g.scheduled_volume;
+  }
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.9g,%lld,%.6g,%s,%zu,%.9g,%.6g,%.6g,%zu,%.9g,%.9g,%lld\n", sim_->time(),
+                (long long)sim_->step_count(), sim_->last_dt(), std::string(limit_name(sim_->last_limit())).c_str(),
+                sim_->fluid().size(), dg.kinetic_energy, dg.max_speed, dg.max_density_deviation, sim_->leaks().size(),
+                inj, sched, (long long)sim_->wall_contacts());
+  log_ << buf;
+}
+
+void SolveRun::write_leaks() const {
+  std::ostringstream o;
+  o << "# ladle_format_version " << kFormatVersion << "\ntime_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n";
+  for (const auto& l : sim_->leaks())
+    o << l.time << "," << l.id << "," << l.position.x() << "," << l.position.y() << "," << l.position.z() << ","
+      << l.velocity.x() << "," << l.velocity.y() << "," << l.velocity.z() << "\n";
+  write_text_atomically(run_dir_ / "leaks.csv", o.str());
+}
+
+void SolveRun::write_snapshot() {
+  std::string name = snapshot_name(state_.snapshot_index++);
+  write_vtp(run_dir_ / name, sim_->snapshot());
+  state_.pvd.emplace_back(sim_->time(), name);
+  write_pvd(run_dir_ / "particles.pvd", state_.pvd);
+  write_text_atomically(run_dir_ / "log.csv", log_.str());
+  write_leaks();
+}
+
+// A checkpoint holds the loop's state before the stop's own snapshot, so a resumed or
+// extended run (a later --end-time) goes on as if it had never stopped.
+std::string SolveRun::stop_reason() {
+  auto checkpoint_then_snapshot = [&](bool always) {
+    write_checkpoint();
+    if (always || state_.pvd.empty() || state_.pvd.back().first < sim_->time() - kEps) write_snapshot();
+  };
+  if (sim_->time() >= config_.end_time - kEps) {
+    // The end time need not lie on the output grid: its state is always written.
+    checkpoint_then_snapshot(false);
+    return "end time";
+  }
+  if (cavity_volume_ > 0 && sim_->fluid_volume() >= config_.stop_fill_fraction * cavity_volume_) {
+    checkpoint_then_snapshot(true);
+    return "fill fraction";
+  }
+  if (options_.stop && options_.stop->load()) {
+    checkpoint_then_snapshot(true);
+    return "interrupted";
+  }
+  return {};
+}
+
+void SolveRun::checkpoint_on_schedule() {
+  const bool by_time = config_.checkpoint_time_interval > 0 && sim_->time() >= state_.next_checkpoint_time - kEps;
+  const bool by_wall = config_.checkpoint_wall_interval > 0 &&
+                       progress_.elapsed_s() - wall_at_checkpoint_ >= config_.checkpoint_wall_interval;
+  if (!by_time && !by_wall) return;
+  while (config_.checkpoint_time_interval > 0 && state_.next_checkpoint_time <= sim_->time() + kEps)
+    state_.next_checkpoint_time += config_.checkpoint_time_interval;
+  write_checkpoint();
+  wall_at_checkpoint_ = progress_.elapsed_s();
+}
+
+void SolveRun::show_progress() {
+  if (options_.quiet) return;
+  const double el = progress_.elapsed_s();
+  if (el - wall_at_last_ <= 1.0) return;
+  const double sps = double(sim_->step_count() - steps_at_last_) / (el - wall_at_last_);
+  steps_at_last_ = sim_->step_count();
+  wall_at_last_ = el;
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "t=%.4gs step %lld, %.0f steps/s, %zu fluid", sim_->time(),
+                (long long)sim_->step_count(), sps, sim_->fluid().size());
+  progress_.update(sim_->time() - config_.start_time, detail);
+}
+
+RunResult SolveRun::run() {
+  warn_sound_speed();
+  remove_stale_temporaries();
+  if (options_.resume) resume_from_checkpoint(); else start_fresh();
+  log_ << state_.log;
+  write_text_atomically(run_dir_ / "case.resolved.toml", resolved_case_toml(config_));
+  steps_at_last_ = sim_->step_count();
+  RunResult result;
+  const double t_end = config_.end_time;
+  try {
+    for (;;) {
+      if (sim_->time() >= state_.next_output - kEps) {
+        if (sim_->step_count() == 0) log_line();
+        write_snapshot();
+        state_.next_output += config_.output_interval;
+      }
+      result.stop_reason = stop_reason();
+      if (!result.stop_reason.empty()) break;
+      checkpoint_on_schedule();
+      sim_->step(std::min(state_.next_output, t_end) - sim_->time());
+      if (sim_->step_count() % 100 == 0) log_line();
+      show_progress();
+    }
+  } catch (const InstabilityError&) {
+    write_vtp(run_dir_ / "diagnostic.vtp", sim_->snapshot());
+    write_text_atomically(run_dir_ / "log.csv", log_.str());
+    write_leaks();
+    throw;
+  }
+  log_line();
+  write_text_atomically(run_dir_ / "log.csv", log_.str());
+  if (!options_.quiet) progress_.finish("(" + result.stop_reason + ")");
+  result.time = sim_->time();
+  result.steps = sim_->step_count();
+  result.leaked = static_cast<long long>(sim_->leaks().size());
+  result.wall_seconds = progress_.elapsed_s();
+  result.summary = summary(result);
+  write_text_atomically(run_dir_ / "run_summary.json", result.summary.dump(2) + "\n");
+  return result;
+}
+
+nlohmann::json SolveRun::summary(const RunResult& r) const {
+  const Simulation& sim = *sim_;
+  nlohmann::json j;
+  j["format_version"] = kFormatVersion;
+  j["case"] = config_.name;
+  j["stop_reason"] = r.stop_reason;
+  j["time_s"] = r.time;
+  j["steps"] = r.steps;
+  j["fluid_particles"] = sim.fluid().size();
+  j["ghost_particles"] = sim.ghosts().size();
+  j["wall_particles"] = sim.walls().size();
+  j["leaked_particles"] = r.leaked;
+  j["wall_contacts"] = sim.wall_contacts();
+  j["wall_seconds"] = r.wall_seconds;
+  j["threads"] = omp_get_max_threads();
+  j["rate_loop"] = std::string(sim.rate_loop());
+  j["fluid_volume"] = sim.fluid_volume();
+  j["cavity_volume"] = cavity_volume_;
+  for (const auto& g : sim.gates())
+    j["gates"].push_back({{"name", g.name},
+                          {"injected_volume", g.injected_volume()},
+                          {"scheduled_volume", g.scheduled_volume},
+                          {"layer_volume", g.layer_volume()}});
+  const auto& pt = sim.phase_times();
+  j["phase_seconds"] = {{"predict", pt.predict}, {"sort", pt.sort},         {"ghosts", pt.ghosts},
+                        {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet}};
+  // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
+  const double particle_steps = double(r.steps) * double(sim.fluid().size() + sim.ghosts().size());
+  j["particle_steps_per_second_upper"] = r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0;
+  return j;
+}
+
+}  // namespace
+
+RunResult solve_case(const CaseConfig& config, const RunOptions& options) {
+  SolveRun run(config, options);
+  return run.run();
+}
+
+}  // namespace ladle
