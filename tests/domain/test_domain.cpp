@@ -14,16 +14,7 @@ using namespace ladle;
 
 namespace {
 
-test::BoxCase tank() {
-  test::BoxCase box;
-  box.dimension = 2;
-  box.dx = 0.01;
-  box.hi = Vec3(0.3, 0.3, 0);
-  box.fluid_lo = Vec3(0.0, 0.0, 0);
-  box.fluid_hi = Vec3(0.1, 0.2, 0);
-  box.support = 0.026;
-  return box;
-}
+test::BoxCase tank() { return test::tank_2d(0.01, Vec3(0.3, 0.3, 0), Vec3(0.0, 0.0, 0), Vec3(0.1, 0.2, 0)); }
 
 SolverSettings tank_settings() {
   SolverSettings s;

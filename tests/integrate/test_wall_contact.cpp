@@ -10,12 +10,7 @@
 using namespace ladle;
 
 TEST(WallContact, PutsBackShallowCrossingsAndRemovesDeepOnes) {
-  test::BoxCase box;
-  box.dimension = 2;
-  box.dx = 0.005;
-  box.hi = Vec3(0.2, 0.2, 0);
-  box.fluid_lo = Vec3(0.05, 0.0, 0);
-  box.fluid_hi = Vec3(0.15, 0.05, 0);
+  test::BoxCase box = test::tank_2d(0.005, Vec3(0.2, 0.2, 0), Vec3(0.05, 0.0, 0), Vec3(0.15, 0.05, 0));
   SolverSettings s;
   s.dimension = 2;
   s.dx = box.dx;

@@ -22,6 +22,19 @@ struct BoxCase {
   bool type1_walls = true;
 };
 
+/// A 2D tank [0, hi] of spacing dx holding water in [fluid_lo, fluid_hi], with ghost layers
+/// for h = 1.3 dx.
+inline BoxCase tank_2d(double dx, const Vec3& hi, const Vec3& fluid_lo, const Vec3& fluid_hi) {
+  BoxCase box;
+  box.dimension = 2;
+  box.dx = dx;
+  box.hi = hi;
+  box.fluid_lo = fluid_lo;
+  box.fluid_hi = fluid_hi;
+  box.support = 2.6 * dx;
+  return box;
+}
+
 inline PointCloud make_box_particles(const BoxCase& b) {
   PointCloud c;
   std::vector<double> kind, normal, detect, measure, gate, layer;
