@@ -146,7 +146,7 @@ class SolveRun {
   RunState state_;
   std::ostringstream log_;
   std::vector<std::filesystem::path> kept_;  ///< this run's checkpoints, oldest first
-  Progress progress_;
+  std::optional<Progress> progress_;  ///< from the first step on: its clock is the run's wall time
   long long steps_at_last_ = 0;
   double wall_at_last_ = 0.0, wall_at_checkpoint_ = 0.0;
 };
@@ -154,8 +154,7 @@ class SolveRun {
 SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
     : config_(config),
       options_(options),
-      run_dir_(config.run_dir()),
-      progress_("ladle-solve", config.end_time - config.start_time, options.log_interval_s) {
+      run_dir_(config.run_dir()) {
   const auto mesh_dir = config.mesh_dir();
   const auto mesh_file = mesh_dir / "particles.vtp";
   // Input checks first, before any work or output: the mesh must exist, the run folder be creatable.
@@ -318,17 +317,17 @@ std::string SolveRun::stop_reason() {
 void SolveRun::checkpoint_on_schedule() {
   const bool by_time = config_.checkpoint_time_interval > 0 && sim_->time() >= state_.next_checkpoint_time - kEps;
   const bool by_wall = config_.checkpoint_wall_interval > 0 &&
-                       progress_.elapsed_s() - wall_at_checkpoint_ >= config_.checkpoint_wall_interval;
+                       progress_->elapsed_s() - wall_at_checkpoint_ >= config_.checkpoint_wall_interval;
   if (!by_time && !by_wall) return;
   while (config_.checkpoint_time_interval > 0 && state_.next_checkpoint_time <= sim_->time() + kEps)
     state_.next_checkpoint_time += config_.checkpoint_time_interval;
   write_checkpoint();
-  wall_at_checkpoint_ = progress_.elapsed_s();
+  wall_at_checkpoint_ = progress_->elapsed_s();
 }
 
 void SolveRun::show_progress() {
   if (options_.quiet) return;
-  const double el = progress_.elapsed_s();
+  const double el = progress_->elapsed_s();
   if (el - wall_at_last_ <= 1.0) return;
   const double sps = double(sim_->step_count() - steps_at_last_) / (el - wall_at_last_);
   steps_at_last_ = sim_->step_count();
@@ -336,7 +335,7 @@ void SolveRun::show_progress() {
   char detail[160];
   std::snprintf(detail, sizeof detail, "t=%.4gs step %lld, %.0f steps/s, %zu fluid", sim_->time(),
                 (long long)sim_->step_count(), sps, sim_->fluid().size());
-  progress_.update(sim_->time() - config_.start_time, detail);
+  progress_->update(sim_->time() - config_.start_time, detail);
 }
 
 RunResult SolveRun::run() {
@@ -346,6 +345,7 @@ RunResult SolveRun::run() {
   log_ << state_.log;
   write_text_atomically(run_dir_ / "case.resolved.toml", resolved_case_toml(config_));
   steps_at_last_ = sim_->step_count();
+  progress_.emplace("ladle-solve", config_.end_time - config_.start_time, options_.log_interval_s);
   RunResult result;
   const double t_end = config_.end_time;
   try {
@@ -370,11 +370,11 @@ RunResult SolveRun::run() {
   }
   log_line();
   write_text_atomically(run_dir_ / "log.csv", log_.str());
-  if (!options_.quiet) progress_.finish("(" + result.stop_reason + ")");
+  if (!options_.quiet) progress_->finish("(" + result.stop_reason + ")");
   result.time = sim_->time();
   result.steps = sim_->step_count();
   result.leaked = static_cast<long long>(sim_->leaks().size());
-  result.wall_seconds = progress_.elapsed_s();
+  result.wall_seconds = progress_->elapsed_s();
   result.summary = summary(result);
   write_text_atomically(run_dir_ / "run_summary.json", result.summary.dump(2) + "\n");
   return result;

@@ -175,6 +175,7 @@ PointCloud Domain::snapshot() const {
   auto& kind = c.add_field("kind", 1, true);
   auto& id = c.add_field("id", 1, true);
   for (auto* f : {&vel, &rho, &p, &m, &kind, &id}) f->values.reserve(n * size_t(f->components));
+  const Real inlet_mass = settings.rho0 * particle_volume();
   for (size_t i = 0; i < nf; ++i) {
     c.points.push_back(fluid.x[i]);
     for (int a = 0; a < 3; ++a) vel.values.push_back(fluid.v[i][a]);
@@ -189,7 +190,7 @@ PointCloud Domain::snapshot() const {
     for (int a = 0; a < 3; ++a) vel.values.push_back(inlet.v[i][a]);
     rho.values.push_back(settings.rho0);
     p.values.push_back(0.0);
-    m.values.push_back(settings.rho0 * particle_volume());
+    m.values.push_back(inlet_mass);
     kind.values.push_back(double(ParticleKind::Inlet));
     id.values.push_back(-1.0 - inlet.gate[i]);
   }

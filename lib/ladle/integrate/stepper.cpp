@@ -59,8 +59,9 @@ class PhasedStepper final : public Stepper {
   void ghosts(Domain& dm);
   void rates(Domain& dm);
   void choose_dt(Domain& dm, Real dt_cap);
-  void kick_drift(Domain& dm);
-  void inlets(Domain& dm);
+  /// Returns the put-backs of the drifted particles.
+  long long kick_drift(Domain& dm);
+  void inlets(Domain& dm, long long contacts);
   [[noreturn]] void fail(const Domain& dm, size_t i, const std::string& what) const;
   SphSource fluid_source(const Domain& dm) const;
   /// Counts a put-back, flags a leak.
@@ -96,8 +97,6 @@ class PhasedStepper final : public Stepper {
   std::vector<std::uint8_t> leaving_;  ///< leak flags, per fluid particle
   ThreadPartition partition_;  ///< the fluid's split among the threads, kept by every per-particle loop
   std::vector<Real> fluid_inv_rho_, fluid_p_rho2_, ghost_inv_rho_, ghost_p_rho2_, inlet_inv_rho_, inlet_p_rho2_;
-  long long contacts_ = 0;  ///< this step's put-backs
-  double vmax2_ = 0.0, amax2_ = 0.0;
 };
 
 template <class Kernel, int D, bool Periodic>
@@ -156,12 +155,13 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
   ranks_.exchange_halo(dm);
   timed(times.ghosts, [&] { ghosts(dm); });
   timed(times.rates, [&] { rates(dm); });
+  long long contacts = 0;
   timed(times.integrate, [&] {
     choose_dt(dm, dt_cap);
-    kick_drift(dm);
+    contacts = kick_drift(dm);
   });
   ranks_.migrate(dm);
-  timed(times.inlet, [&] { inlets(dm); });
+  timed(times.inlet, [&] { inlets(dm, contacts); });
 }
 
 /// Counting sort of the fluid by cell, its arrays permuted to match; the inlet layers placed
@@ -352,7 +352,7 @@ int PhasedStepper<Kernel, D, Periodic>::guard_particle(FluidParticles& f, size_t
 /// Kick and drift, and in the same pass the wall guard's test; the removals (rare) follow in
 /// `inlets`, after the particles the gates release have had the same test.
 template <class Kernel, int D, bool Periodic>
-void PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) {
+long long PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) {
   FluidParticles& f = dm.fluid;
   const size_t n = f.size();
   const double dt = dm.dt;
@@ -367,24 +367,24 @@ void PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) {
     fluid_grid_.wrap_position(f.x[i]);
     contacts += guard_particle(f, i);
   });
-  contacts_ = contacts;
   dm.dt_prev = dt;
   dm.time += dt;
   ++dm.steps;
+  return contacts;
 }
 
 /// Each gate's layers that have moved dx past their place become fluid (section 2.4) and get
 /// the wall guard's test; then the flagged leaks are removed and recorded.
 template <class Kernel, int D, bool Periodic>
-void PhasedStepper<Kernel, D, Periodic>::inlets(Domain& dm) {
+void PhasedStepper<Kernel, D, Periodic>::inlets(Domain& dm, long long contacts) {
   FluidParticles& f = dm.fluid;
   const size_t n = f.size();
   for (GateInlet& gate : dm.gates)
     advance_gate(gate, dm.time - dm.dt, dm.dt, [&](const Vec3& x, const Vec3& vel) { dm.add_fluid(x, vel); });
   const size_t nl = f.size();
   leaving_.resize(nl);
-  for (size_t i = n; i < nl; ++i) contacts_ += guard_particle(f, i);
-  dm.wall_contacts += contacts_;
+  for (size_t i = n; i < nl; ++i) contacts += guard_particle(f, i);
+  dm.wall_contacts += contacts;
   for (size_t i = nl; i-- > 0;) {
     if (!leaving_[i]) continue;
     dm.leaks.push_back(Leak{dm.time, f.id[i], f.x[i], f.v_half[i]});
