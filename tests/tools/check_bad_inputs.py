@@ -5,7 +5,7 @@
   check_bad_inputs.py LADLE_MESH LADLE_SOLVE LADLE_POST CORPUS_DIR [NAME ...]
 
 Each case folder is copied to a temporary folder and its program run on the copy's case.toml
-(absolute path). Checked: the exit code, that stderr is exactly the one expected line (@DIR@ is
+(absolute path); a folder with a mesh_first.toml has ladle-mesh run on that first. Checked: the exit code, that stderr is exactly the one expected line (@DIR@ is
 the copy's folder, @MEM@ the physical memory in GB, "%.3g"), and that a refused input (exit
 code != 0) left no new file or folder behind, that an accepted one (exit code 0: a repair with a
 warning) wrote its output, and that no run left a *.tmp.* file.
@@ -34,8 +34,16 @@ def run_case(programs, corpus, tmp_root, row):
     name, program, code, expected = row
     work = os.path.join(tmp_root, name)
     shutil.copytree(os.path.join(corpus, name), work, symlinks=True)
-    before = snapshot(work)
     env = dict(os.environ, OMP_NUM_THREADS="1")
+    # A case that needs an earlier stage's output (a mesh of other settings) carries the
+    # case that makes it: meshed first, before the snapshot of what exists.
+    mesh_first = os.path.join(work, "mesh_first.toml")
+    if os.path.exists(mesh_first):
+        m = subprocess.run([programs["ladle-mesh"], mesh_first], cwd=work, env=env, stdin=subprocess.DEVNULL,
+                           capture_output=True, text=True, timeout=60)
+        if m.returncode != 0:
+            return [f"{name}: ladle-mesh on mesh_first.toml failed: {m.stderr.strip()}"]
+    before = snapshot(work)
     try:
         p = subprocess.run([programs[program], os.path.join(work, "case.toml")], cwd=work, env=env,
                            stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=60)

@@ -383,6 +383,13 @@ add("solve_truncated_mesh", "ladle-solve", 2,
     "a mesh file cut short (VTK's own messages must not reach the user)",
     files={"mold.stl": GOOD_STL, "out/mesh/particles.vtp":
            b'<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian">\n<PolyData>\n<Piece NumberOfPoints="3"'})
+add("solve_mesh_of_another_dx", "ladle-solve", 2,
+    "ladle-solve: error: @DIR@/out/mesh/particles.vtp: metadata dx: the mesh was sampled at dx = 1 mm but the case "
+    "says dx = 2 mm: run ladle-mesh on the case again",
+    "the case's dx changed after ladle-mesh (the checker meshes mesh_first.toml, the same case at dx = 1 mm, first)",
+    files={"mold.stl": GOOD_STL,
+           "mesh_first.toml": case_text("solve_mesh_of_another_dx", "the mesh this case's solve refuses").encode()},
+    replace=[("dx = 1\n", "dx = 2\n")])
 add("solve_run_folder_is_file", "ladle-solve", 2,
     "ladle-solve: error: @DIR@/case.toml: case.output: cannot create @DIR@/out/run: @DIR@/out/run is a file, not a folder",
     "the run folder is a regular file (checked before the mesh is read: the mesh is a placeholder)",
