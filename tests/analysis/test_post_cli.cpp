@@ -137,7 +137,10 @@ class PostCli : public testing::Test {
 #ifndef LADLE_POST_EXE
     GTEST_SKIP() << "ladle-post is not built";
 #endif
-    base = fs::path(testing::TempDir()) / "ladle_post_cli";
+    // One folder per test: ctest runs the tests of this suite as parallel processes, and a
+    // shared stdout.txt / stderr.txt mixed one test's messages into another's.
+    base = fs::path(testing::TempDir()) / "ladle_post_cli" /
+           testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(base);
   }
   fs::path base;
