@@ -114,8 +114,9 @@ PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& g
   mp_.model = s.viscosity_model;
   mp_.av = ArtificialViscosity{s.alpha, s.beta, s.h, std::pow(s.eta_ratio * s.h, 2)};
   mp_.lj = LennardJones{s.lj_r0, s.lj_b0, s.lj_a, s.lj_b};
-  mp_.eta2 = kEta2PerH2 * s.h * s.h;
-  diffusion_ = DensityDiffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, kEta2PerH2 * s.h * s.h,
+  const double eta2 = kEta2PerH2 * s.h * s.h;
+  mp_.eta2 = eta2;
+  diffusion_ = DensityDiffusion{2.0 * s.density_diffusion * s.h * s.sound_speed, eta2,
                                 s.rho0 * s.gravity / (s.sound_speed * s.sound_speed)};
   gp_ = GhostUpdateParameters{s.wall, s.ghost_pressure, s.gravity, 0.05};
   gp_.skip_unseen = !s.needs_strain();
