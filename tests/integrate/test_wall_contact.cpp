@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Wall contact and leaks (simulation.cpp, step 6): a fluid particle whose centre crossed the
-// wall by less than dx is put back r0 inside the cavity, its velocity into the wall removed,
-// and counted; one beyond dx is removed and recorded as a leak.
+// Wall contact and leaks through the whole step (the Stepper's kick_drift and inlets, with
+// boundary/wall_guard.hpp): a fluid particle whose centre crossed the wall by less than dx is
+// put back r0 inside the cavity, its velocity into the wall removed, and counted; one beyond
+// dx is removed and recorded as a leak.
 #include <gtest/gtest.h>
 
 #include "ladle/integrate/simulation.hpp"
