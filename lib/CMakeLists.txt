@@ -48,7 +48,7 @@ function(ladle_module name)
   set_property(GLOBAL APPEND PROPERTY LADLE_MODULE_DEPS "${name}: ${dep_words}")
 endfunction()
 
-set(ladle_modules core io kernels neighbors particles physics boundary inlet domain integrate analysis geometry)
+set(ladle_modules core io kernels neighbors particles physics voids air boundary inlet domain integrate analysis geometry)
 foreach(module IN LISTS ladle_modules)
   add_subdirectory(ladle/${module})
 endforeach()

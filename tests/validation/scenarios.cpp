@@ -38,6 +38,16 @@ SolverSettings base_settings(int dim, double dx, double rho0, double c, double m
   return s;
 }
 
+/// The tanks of the experiments are open at the top: a vent over the whole lid lets the air
+/// above the water stay at the atmosphere's pressure (air/air_model.hpp).
+void open_top(SolverSettings& s, const test::BoxCase& box) {
+  const Vec3 margin = Vec3::Constant(box.dx);
+  Box lid{box.lo - margin, box.hi + margin};
+  lid.min.y() = box.hi.y() - 0.5 * box.dx;
+  if (box.dimension == 2) lid.min.z() = -1.0, lid.max.z() = 1.0;
+  s.air.vents = {lid};
+}
+
 /// Linear interpolation of a curve (x increasing) at x.
 double interpolate(const Curve& c, double x) {
   if (c.x.empty()) return 0;
@@ -96,6 +106,7 @@ void run(StillWater& w) {
   s.alpha = 0.05;
   if (std::getenv("LADLE_DELTA")) s.density_diffusion = std::atof(std::getenv("LADLE_DELTA"));
   box.support = 2 * s.h;
+  open_top(s, box);
   PointCloud mesh = test::make_box_particles(box);
   ImageGrid cavity = test::make_box_cavity(box);
   Simulation sim(s, mesh, &cavity);
@@ -174,6 +185,7 @@ void run(DamBreak& d) {
   SolverSettings s = base_settings(d.dimension, d.dx, 1000.0, 10 * vmax * 1.5, 1e-3, Vec3(0, -kG, 0), d.wall);
   s.alpha = 0.02;
   box.support = 2 * s.h;
+  open_top(s, box);
   PointCloud mesh = test::make_box_particles(box);
   ImageGrid cavity = test::make_box_cavity(box);
   Simulation sim(s, mesh, &cavity);
@@ -312,6 +324,7 @@ void run(Lobovsky& l) {
   SolverSettings s = base_settings(2, l.dx, rho0, 10 * 2 * std::sqrt(kG * l.H), 1e-3, Vec3(0, -kG, 0), l.wall);
   s.alpha = 0.02;
   box.support = 2 * s.h;
+  open_top(s, box);
   PointCloud mesh = test::make_box_particles(box);
   ImageGrid cavity = test::make_box_cavity(box);
   Simulation sim(s, mesh, &cavity);

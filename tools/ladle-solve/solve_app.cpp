@@ -89,6 +89,7 @@ struct RunState {
   double next_checkpoint_time = 0.0;
   std::vector<std::pair<double, std::string>> pvd;
   std::string log;
+  std::string bubbles;  ///< bubbles.csv so far
 
   void write(StateWriter& out) const {
     out.put(snapshot_index);
@@ -100,6 +101,7 @@ struct RunState {
       out.put_string(name);
     }
     out.put_string(log);
+    out.put_string(bubbles);
   }
   void read(StateReader& in) {
     snapshot_index = in.get<int>();
@@ -111,6 +113,7 @@ struct RunState {
       name = in.get_string();
     }
     log = in.get_string();
+    bubbles = in.get_string();
   }
 };
 
@@ -128,6 +131,7 @@ class SolveRun {
   void write_checkpoint();
   void log_line();
   void write_leaks() const;
+  void add_bubble_rows();
   void write_snapshot();
   /// The stop reason, or empty to go on; writes what a stop writes.
   std::string stop_reason();
@@ -241,6 +245,9 @@ void SolveRun::start_fresh() {
   state_.log = "# ladle_format_version " + std::to_string(kFormatVersion) + "\n" +
                "time_s,step,dt_s,dt_limit,fluid_count,kinetic_energy_J,max_speed_m_s,max_density_deviation,leaked,"
                "injected_volume,scheduled_volume,wall_contacts\n";
+  state_.bubbles = "# ladle_format_version " + std::to_string(kFormatVersion) +
+                   ", volume in m3 (2D: m2 per metre of depth), pressure absolute, air_mass in kg (2D: kg/m)\n"
+                   "time_s,id,volume,pressure_Pa,air_mass_kg,x,y,z,event\n";
 }
 
 void SolveRun::write_checkpoint() {
@@ -282,7 +289,24 @@ void SolveRun::write_leaks() const {
   write_text_atomically(run_dir_ / "leaks.csv", o.str());
 }
 
+// What happened to the bubbles since the last snapshot (one row an event, as the bubble was
+// then), and each bubble now (event empty).
+void SolveRun::add_bubble_rows() {
+  AirModel* air = sim_->air();
+  if (!air) return;
+  char buf[320];
+  auto row = [&](double t, const Bubble& b, const std::string& event) {
+    std::snprintf(buf, sizeof buf, "%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%s\n", t, b.id, b.volume, b.pressure,
+                  b.air_mass, b.centroid.x(), b.centroid.y(), b.centroid.z(), event.c_str());
+    state_.bubbles += buf;
+  };
+  for (const BubbleEvent& e : air->take_events()) row(e.time, e.last, e.what);
+  for (const Bubble& b : air->bubbles()) row(sim_->time(), b, "");
+}
+
 void SolveRun::write_snapshot() {
+  add_bubble_rows();
+  if (sim_->air()) write_text_atomically(run_dir_ / "bubbles.csv", state_.bubbles);
   std::string name = snapshot_name(state_.snapshot_index++);
   write_vtp(run_dir_ / name, sim_->snapshot());
   state_.pvd.emplace_back(sim_->time(), name);
@@ -405,7 +429,8 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
                           {"layer_volume", g.layer_volume()}});
   const auto& pt = sim.phase_times();
   j["phase_seconds"] = {{"predict", pt.predict}, {"sort", pt.sort},         {"ghosts", pt.ghosts},
-                        {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet}};
+                        {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet},
+                        {"air", pt.air}};
   // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
   const double particle_steps = double(r.steps) * double(sim.fluid().size() + sim.ghosts().size());
   j["particle_steps_per_second_upper"] = r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0;

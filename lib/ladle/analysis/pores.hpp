@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ladle/analysis/occupancy.hpp"
+#include "ladle/voids/regions.hpp"
 #include "ladle/core/types.hpp"
 
 namespace ladle {
@@ -16,24 +17,16 @@ struct CaseConfig;
 
 namespace ladle::analysis {
 
-/// Axis-aligned box in run coordinates.
-struct Box {
-  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
-};
+using ladle::Box;
+using ladle::label_components;
+using ladle::measure_regions;
+using ladle::Region;
 
-/// The case's vent boxes in run coordinates (2D: projected with config.to_run).
+/// The case's vent boxes in run coordinates (CaseConfig::run_vent_boxes).
 std::vector<Box> vent_boxes_in_run(const CaseConfig& config);
 
 enum class AirKind { Pore, Vented, BelowResolution };
 const char* air_kind_name(AirKind k);
-
-/// One connected region of cells.
-struct Region {
-  Index cells = 0;
-  Real volume = 0;                          ///< m3 (2D: m2)
-  Vec3 centroid = Vec3::Zero();             ///< m
-  Vec3 bbox_min = Vec3::Zero(), bbox_max = Vec3::Zero();  ///< m, cell faces
-};
 
 struct AirRegion : Region {
   AirKind kind = AirKind::Pore;
@@ -47,13 +40,6 @@ struct AirRegions {
   int count(AirKind k) const;
   Real volume(AirKind k) const;
 };
-
-/// Face-connected components of the cells where `select` is non-zero. Returns the label per cell
-/// (-1 where not selected) and sets `count`.
-std::vector<int> label_components(const CavityMask& mask, const std::vector<std::uint8_t>& select, int* count);
-
-/// Size, centroid and bounding box of each labelled region.
-std::vector<Region> measure_regions(const CavityMask& mask, const std::vector<int>& label, int count);
 
 /// Classifies the dry cavity cells of one snapshot. `dx` is the particle spacing.
 AirRegions find_air_regions(const CavityMask& mask, const std::vector<std::uint8_t>& wet,

@@ -85,6 +85,11 @@ struct Gate {
   FlowSchedule schedule;
 };
 
+/// Axis-aligned box (vents in run coordinates).
+struct Box {
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+};
+
 /// A vent: air in a dry region touching this box escapes, so it is not an entrapped pore.
 struct Vent {
   std::string name;
@@ -95,6 +100,29 @@ struct Vent {
 struct FluidBlock {
   std::string name;
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();  ///< m, 3D coordinates
+};
+
+enum class AirModelChoice {
+  Bubbles,  ///< every closed dry region is a bubble of air with a uniform pressure (air/air_model.hpp)
+  None,     ///< dry regions are vacuum: the metal fills them freely (the model before issue 15)
+};
+
+/// Entrapped air, [air] and the air keys of [mold] (air/air_model.hpp has the equations).
+struct AirSettings {
+  AirModelChoice model = AirModelChoice::Bubbles;
+  Real kappa = 1.4;                     ///< p V^kappa = const: 1.4 adiabatic, 1 isothermal
+  int period = 100;                     ///< steps between two detections of the dry regions
+  Real atmospheric_pressure = 101325.0; ///< Pa, the vented air's pressure
+  Real temperature = 293.15;            ///< K, of the air at closure (its density p_atm / (R T))
+  Real permeability = 0.0;              ///< m2, Darcy permeability of the mold wall (sand); 0 = tight
+  Real wall_thickness = 0.02;           ///< m, the air's path through a permeable wall
+  std::vector<Box> vents;               ///< run coordinates (set from the case's [[vent]] boxes)
+
+  bool enabled() const { return model == AirModelChoice::Bubbles; }
+  /// kg/m3 of air at atmospheric pressure and `temperature` (ideal gas, R = 287.05 J/(kg K)).
+  Real atmospheric_density() const { return atmospheric_pressure / (kAirGasConstant * temperature); }
+  static constexpr Real kAirGasConstant = 287.05;  ///< J/(kg K), dry air
+  static constexpr Real kAirViscosity = 1.81e-5;   ///< Pa s, air at 20 degC
 };
 
 }  // namespace ladle

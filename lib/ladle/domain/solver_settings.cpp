@@ -46,6 +46,8 @@ SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   s.max_density_deviation = c.max_density_deviation;
   s.min_time_step = c.min_time_step;
   s.gates = c.gates;
+  s.air = c.air;
+  s.air.vents = c.run_vent_boxes();
   return s;
 }
 

@@ -44,6 +44,8 @@ struct SolverSettings {
   Real max_density_deviation = case_defaults().max_density_deviation;
   Real min_time_step = case_defaults().min_time_step;
   std::vector<Gate> gates;  ///< in 3D coordinates, as in the case
+  /// Entrapped air; its vents in run coordinates. Settings built in code have no vent.
+  AirSettings air = case_defaults().air;
 
   /// From a case: projects gravity to the slice plane in 2D, converts ratios to lengths.
   static SolverSettings from_case(const CaseConfig& c);

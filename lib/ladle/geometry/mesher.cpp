@@ -174,7 +174,7 @@ void check_size_for_dx(const CaseConfig& config, const MoldUnits& units, const V
 }
 
 /// A bounding box grown one point at a time; empty (lo above hi) until the first point.
-struct Box {
+struct Bounds {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   void add(const Vec3& p) {
     lo = lo.cwiseMin(p);
@@ -188,7 +188,7 @@ struct RunBoundary {
   std::vector<WallSample> walls;  ///< Type I particles
   Real cavity_measure = 0;        ///< volume (3D, m3) or area (2D, m2)
   Real boundary_measure = 0;      ///< surface area (3D, m2) or perimeter (2D, m)
-  Box box;
+  Bounds box;
 };
 
 /// Import, then check and repair; each step's outcome goes to `steps` and `log`.
@@ -240,10 +240,10 @@ std::vector<Segment2> cavity_segments(const std::vector<std::vector<Vec3>>& outl
 
 /// 2D: slice the mold and sample its outlines. `mold`: the mold's box in CAD coordinates.
 RunBoundary sliced_boundary(const CaseConfig& config, const TriangleSurface& surface, const MoldUnits& units,
-                            const Box& mold, nlohmann::json& steps, std::FILE* log) {
+                            const Bounds& mold, nlohmann::json& steps, std::FILE* log) {
   const Real dx = config.dx;
   const auto outlines = run_outlines(config, surface, units);
-  Box run;
+  Bounds run;
   for (const auto& o : outlines)
     for (const Vec3& p : o) run.add(p);
   check_size_for_dx(config, units, run.lo, run.hi, mold.lo, mold.hi);  // before the bucket grid
@@ -259,7 +259,7 @@ RunBoundary sliced_boundary(const CaseConfig& config, const TriangleSurface& sur
 
 /// 3D: the checked surface is the boundary; sample its triangles.
 RunBoundary surface_boundary(const CaseConfig& config, const TriangleSurface& surface, const MoldUnits& units,
-                             const Box& mold) {
+                             const Bounds& mold) {
   check_size_for_dx(config, units, mold.lo, mold.hi, mold.lo, mold.hi);  // before any sampling
   RunBoundary boundary;
   boundary.query = make_triangle_query(surface);
@@ -272,7 +272,7 @@ RunBoundary surface_boundary(const CaseConfig& config, const TriangleSurface& su
 
 /// One gate's patch, refused unless it is on the surface, pointing into the cavity.
 GatePatch checked_gate_patch(const CaseConfig& config, const MoldUnits& units, const SurfaceQuery& query,
-                             const Gate& gate, const Box& mold) {
+                             const Gate& gate, const Bounds& mold) {
   const Real dx = config.dx;
   std::string place = "gate '" + gate.name + "'";
   // A gate wider than the whole mold is a unit slip, and its inlet layers would be (width/dx)^2.
@@ -295,7 +295,7 @@ GatePatch checked_gate_patch(const CaseConfig& config, const MoldUnits& units, c
 
 /// Gates: on the surface, pointing into the cavity.
 std::vector<GatePatch> checked_gate_patches(const CaseConfig& config, const MoldUnits& units, const SurfaceQuery& query,
-                                            const Box& mold) {
+                                            const Bounds& mold) {
   std::vector<GatePatch> patches;
   for (const Gate& gate : config.gates) patches.push_back(checked_gate_patch(config, units, query, gate, mold));
   return patches;
@@ -308,7 +308,7 @@ bool on_any_gate(const std::vector<GatePatch>& patches, const Vec3& x, Real tol,
 }
 
 /// The inner-node lattice: origin dx/2 inside the bounding box's corner.
-Lattice inner_node_lattice(const Box& box, Real dx, Real support, int dim) {
+Lattice inner_node_lattice(const Bounds& box, Real dx, Real support, int dim) {
   Lattice lattice;
   lattice.dx = dx;
   lattice.dimension = dim;
@@ -446,7 +446,7 @@ ParticleTally assemble_particles(const CaseConfig& config, const Lattice& lattic
 }
 
 /// Cavity mask at dx/2 over the bounding box plus 3 dx.
-void build_cavity_mask(const SurfaceQuery& query, const Box& box, Real dx, int dim, ImageGrid& grid) {
+void build_cavity_mask(const SurfaceQuery& query, const Bounds& box, Real dx, int dim, ImageGrid& grid) {
   grid.spacing = 0.5 * dx;
   grid.origin = box.lo - Vec3::Constant(3 * dx);
   for (int a = 0; a < 3; ++a) grid.cells[a] = int(std::ceil((box.hi[a] - box.lo[a] + 6 * dx) / grid.spacing - 1e-9));
@@ -507,7 +507,7 @@ void add_sampling_warnings(long narrow, const GhostCounts& counts, const MoldUni
 /// What the mesher found and made, apart from the steps' outcomes and the warnings.
 struct MeshTally {
   Real cavity_measure = 0, boundary_measure = 0;
-  Box box;
+  Bounds box;
   ParticleTally particles;
   GateClearance gates;
   GhostCounts detecting;
@@ -557,7 +557,7 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
   if (log) std::fprintf(log, "ladle-mesh: %s (%dD, dx = %s)\n", file.c_str(), dim, format_length(dx, units).c_str());
 
   const TriangleSurface surface = import_checked_mold(config, units, steps, result.warnings, log);
-  Box mold;
+  Bounds mold;
   for (const Vec3& v : surface.vertices) mold.add(v);
   RunBoundary boundary = dim == 2 ? sliced_boundary(config, surface, units, mold, steps, log)
                                   : surface_boundary(config, surface, units, mold);

@@ -21,11 +21,33 @@ WallGuardGeometry guard_geometry(const Domain& dm) {
   // The deep-inside lookup uses the fluid grid's cells (h), so it costs one cell lookup.
   return WallGuardGeometry{s.dimension, s.dx, s.lj_r0, s.periodic_axis, dm.lo, dm.hi, s.h};
 }
+
+std::optional<AirModel> air_model(const SolverSettings& s, const ImageGrid* cavity) {
+  // Periodic runs (validation channels) have no air: the labels do not wrap around the period.
+  if (!s.air.enabled() || !cavity || s.periodic_axis >= 0) return std::nullopt;
+  const Real tait_stiffness = s.rho0 * s.sound_speed * s.sound_speed / 7.0;  // B of Eq. (11)
+  return AirModel(s.air, cavity_mask_from_grid(*cavity, s.dimension, "cavity.vti"), s.dx, s.h, tait_stiffness,
+                  s.periodic_axis);
+}
 }  // namespace
 
 Simulation::Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity)
     : domain_(settings, mesh),
       guard_(guard_geometry(domain_), distance_image(cavity)),
-      stepper_(make_stepper(domain_, guard_, ranks_)) {}
+      air_(air_model(domain_.settings, cavity)),
+      stepper_(make_stepper(domain_, guard_, ranks_, air_ ? &*air_ : nullptr)) {}
+
+void Simulation::write_state(StateWriter& out) const {
+  domain_.write_state(out);
+  out.put<std::uint8_t>(air_.has_value());
+  if (air_) air_->write_state(out);
+}
+
+void Simulation::read_state(StateReader& in) {
+  domain_.read_state(in);
+  if (in.get<std::uint8_t>() != std::uint8_t(air_.has_value()))
+    throw StateFileError("written with another [air] model");
+  if (air_) air_->read_state(in);
+}
 
 }  // namespace ladle

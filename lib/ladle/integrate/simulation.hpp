@@ -2,10 +2,12 @@
 #pragma once
 /// One SPH fill on one rank, assembled from its parts: the Domain (the particles and the
 /// clock, domain/domain.hpp), the WallGuard (signed distance, put-back, leak test,
-/// boundary/wall_guard.hpp) and the Stepper built once for the settings (the phases of a
-/// step, integrate/stepper.hpp). Programs and tests use this; an MPI driver assembles the
+/// boundary/wall_guard.hpp), the AirModel (entrapped air, air/air_model.hpp; it needs the
+/// cavity image) and the Stepper built once for the settings (the phases of a step,
+/// integrate/stepper.hpp). Programs and tests use this; an MPI driver assembles the
 /// same parts with its own RankExchange.
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "ladle/boundary/wall_guard.hpp"
@@ -52,17 +54,24 @@ class Simulation {
   const SolverSettings& settings() const { return domain_.settings; }
   PointCloud snapshot() const { return domain_.snapshot(); }
   Real fluid_volume() const { return domain_.fluid_volume(); }
-  void write_state(StateWriter& out) const { domain_.write_state(out); }
-  void read_state(StateReader& in) { domain_.read_state(in); }
+  /// The domain's state, then the air model's (air/air_model.hpp).
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
+  /// The air model; null with [air] model = "none" or without a cavity image.
+  const AirModel* air() const { return air_ ? &*air_ : nullptr; }
+  AirModel* air() { return air_ ? &*air_ : nullptr; }
   std::uint64_t fixed_particles_fingerprint() const { return domain_.fixed_particles_fingerprint(); }
   using PhaseTimes = ladle::PhaseTimes;
   const PhaseTimes& phase_times() const { return domain_.times; }
   /// Bytes held by the particle arrays, grids and scratch (container capacities).
-  size_t memory_bytes() const { return domain_.memory_bytes() + stepper_->memory_bytes(); }
+  size_t memory_bytes() const {
+    return domain_.memory_bytes() + stepper_->memory_bytes() + (air_ ? air_->memory_bytes() : 0);
+  }
 
  private:
   Domain domain_;
   WallGuard guard_;
+  std::optional<AirModel> air_;
   SingleRank ranks_;
   std::unique_ptr<Stepper> stepper_;
 };

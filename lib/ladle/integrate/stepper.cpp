@@ -48,13 +48,15 @@ constexpr double kEta2PerH2 = 0.01;
 template <class Kernel, int D, bool Periodic>
 class PhasedStepper final : public Stepper {
  public:
-  PhasedStepper(Domain& domain, const WallGuard& guard, RankExchange& ranks);
+  PhasedStepper(Domain& domain, const WallGuard& guard, RankExchange& ranks, AirModel* air);
   void step(Domain& domain, Real dt_cap) override;
   size_t memory_bytes() const override;
   std::string_view rate_loop() const override { return fused_ ? "fused" : "two_pass"; }
 
  private:
   void sort(Domain& dm);
+  void detect_air(Domain& dm);
+  void bubble_force(Domain& dm);
   void predict(Domain& dm);
   void ghosts(Domain& dm);
   void rates(Domain& dm);
@@ -78,6 +80,7 @@ class PhasedStepper final : public Stepper {
   bool fused_ = true;
   const WallGuard& guard_;
   RankExchange& ranks_;
+  AirModel* air_;
 
   // Derived each step from the domain; never saved.
   CellGrid fluid_grid_, ghost_grid_, wall_grid_, inlet_grid_;
@@ -97,16 +100,21 @@ class PhasedStepper final : public Stepper {
   std::vector<std::uint8_t> leaving_;  ///< leak flags, per fluid particle
   ThreadPartition partition_;  ///< the fluid's split among the threads, kept by every per-particle loop
   std::vector<Real> fluid_inv_rho_, fluid_p_rho2_, ghost_inv_rho_, ghost_p_rho2_, inlet_inv_rho_, inlet_p_rho2_;
+  std::vector<Vec3> air_points_;    ///< fluid and inlet positions, for the air model's detections
+  std::vector<Real> fluid_volume_;  ///< their m / rho
+  std::vector<Real> inlet_inside_;  ///< each inlet particle's volume inside the cavity
 };
 
 template <class Kernel, int D, bool Periodic>
-PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& guard, RankExchange& ranks)
+PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& guard, RankExchange& ranks,
+                                                  AirModel* air)
     : s_(dm.settings),
       kernel_(s_.h, D),
       eos_(s_.rho0, s_.sound_speed, s_.tension_limit),
       volume_(dm.particle_volume()),
       guard_(guard),
-      ranks_(ranks) {
+      ranks_(ranks),
+      air_(air) {
   const SolverSettings& s = s_;
   mp_.gravity = s.gravity;
   mp_.viscosity = s.viscosity;
@@ -152,10 +160,12 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
   };
   PhaseTimes& times = dm.times;
   timed(times.sort, [&] { sort(dm); });
+  if (air_ && air_->due(dm.steps)) timed(times.air, [&] { detect_air(dm); });
   timed(times.predict, [&] { predict(dm); });
   ranks_.exchange_halo(dm);
   timed(times.ghosts, [&] { ghosts(dm); });
   timed(times.rates, [&] { rates(dm); });
+  if (air_) timed(times.air, [&] { bubble_force(dm); });
   long long contacts = 0;
   timed(times.integrate, [&] {
     choose_dt(dm, dt_cap);
@@ -191,6 +201,48 @@ void PhasedStepper<Kernel, D, Periodic>::sort(Domain& dm) {
     inlet_gate_[k] = dm.inlet.gate[order[k]];
   }
   inlet_grid_.set_identity_order();
+}
+
+/// The dry regions of the metal at the start of the step (fluid positions at time n, volumes
+/// from the half-step density; the inlet layers): the bubbles and their regions
+/// (air/air_model.hpp).
+/// With ranks, the labels and the bubbles' sums need a reduction over the ranks here.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::detect_air(Domain& dm) {
+  // The inlet layers behind each gate are metal too: without them the cells at a gate's plane
+  // would be a film of "air" between the gate and the metal that has entered.
+  const FluidParticles& f = dm.fluid;
+  const size_t n = f.size(), ni = dm.inlet.size();
+  air_points_.resize(n + ni);
+  fluid_volume_.resize(n + ni);
+  for (size_t i = 0; i < n; ++i) {
+    air_points_[i] = f.x[i];
+    fluid_volume_[i] = f.m[i] / f.rho_half[i];
+  }
+  for (size_t k = 0; k < ni; ++k) {
+    air_points_[n + k] = dm.inlet.x[k];
+    fluid_volume_[n + k] = volume_;
+  }
+  air_->detect(air_points_, fluid_volume_, dm.time);
+}
+
+/// Eqs. (A1)-(A3) of air/air_model.hpp: each bubble's volume and pressure from the particles
+/// at time n, and its gauge pressure's push on the metal beside it.
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::bubble_force(Domain& dm) {
+  FluidParticles& f = dm.fluid;
+  // Each inlet particle's volume inside the cavity: the part of its dx layer past the gate's
+  // plane (the front layer is placed dx/2 behind it).
+  const InletParticles& in = dm.inlet;
+  inlet_inside_.resize(in.size());
+  for (size_t k = 0; k < in.size(); ++k) {
+    const GateInlet& g = dm.gates[size_t(in.gate[k])];
+    const Real past = (in.x[k] - g.front_layer.front()).dot(g.normal) / s_.dx;
+    inlet_inside_[k] = volume_ * std::clamp(past, 0.0, 1.0);
+  }
+  air_->push_fluid(f.x.data(), f.m.data(), f.rho.data(), f.a.data(), f.size(), in.x.data(), inlet_inside_.data(),
+                   in.size());
+  if (auto why = air_->limit_exceeded()) throw InstabilityError(*why);
 }
 
 /// Values at integer time n from the half step and the last step's rates, Eq. (12) leapfrog
@@ -400,7 +452,8 @@ size_t PhasedStepper<Kernel, D, Periodic>::memory_bytes() const {
   for (const CellGrid* g : {&fluid_grid_, &ghost_grid_, &wall_grid_, &inlet_grid_, &shepard_grid_})
     b += g->memory_bytes();
   b += c(inlet_rho_) + c(inlet_p_) + c(inlet_m_) + c(inlet_strain_) + c(inlet_x_) + c(inlet_v_) + c(leaving_) +
-       c(ghosts_near_fluid_) + ghost_cells_.memory_bytes();
+       c(ghosts_near_fluid_) + ghost_cells_.memory_bytes() + c(fluid_volume_) +
+       c(air_points_) + c(inlet_inside_);
   for (const auto* v : {&fluid_inv_rho_, &fluid_p_rho2_, &ghost_inv_rho_, &ghost_p_rho2_, &inlet_inv_rho_,
                         &inlet_p_rho2_})
     b += c(*v);
@@ -408,21 +461,21 @@ size_t PhasedStepper<Kernel, D, Periodic>::memory_bytes() const {
 }
 
 template <class Kernel>
-std::unique_ptr<Stepper> make_for_kernel(Domain& dm, const WallGuard& guard, RankExchange& ranks) {
+std::unique_ptr<Stepper> make_for_kernel(Domain& dm, const WallGuard& guard, RankExchange& ranks, AirModel* air) {
   const bool periodic = dm.settings.periodic_axis >= 0;
   if (dm.settings.dimension == 2) {
-    if (periodic) return std::make_unique<PhasedStepper<Kernel, 2, true>>(dm, guard, ranks);
-    return std::make_unique<PhasedStepper<Kernel, 2, false>>(dm, guard, ranks);
+    if (periodic) return std::make_unique<PhasedStepper<Kernel, 2, true>>(dm, guard, ranks, air);
+    return std::make_unique<PhasedStepper<Kernel, 2, false>>(dm, guard, ranks, air);
   }
-  if (periodic) return std::make_unique<PhasedStepper<Kernel, 3, true>>(dm, guard, ranks);
-  return std::make_unique<PhasedStepper<Kernel, 3, false>>(dm, guard, ranks);
+  if (periodic) return std::make_unique<PhasedStepper<Kernel, 3, true>>(dm, guard, ranks, air);
+  return std::make_unique<PhasedStepper<Kernel, 3, false>>(dm, guard, ranks, air);
 }
 
 }  // namespace
 
-std::unique_ptr<Stepper> make_stepper(Domain& dm, const WallGuard& guard, RankExchange& ranks) {
-  if (dm.settings.kernel == KernelChoice::CubicSpline) return make_for_kernel<CubicSpline>(dm, guard, ranks);
-  return make_for_kernel<WendlandC2>(dm, guard, ranks);
+std::unique_ptr<Stepper> make_stepper(Domain& dm, const WallGuard& guard, RankExchange& ranks, AirModel* air) {
+  if (dm.settings.kernel == KernelChoice::CubicSpline) return make_for_kernel<CubicSpline>(dm, guard, ranks, air);
+  return make_for_kernel<WendlandC2>(dm, guard, ranks, air);
 }
 
 }  // namespace ladle

@@ -5,10 +5,13 @@
 /// periodic minimum image, the rate loop and every constant of the physics, and the step
 /// never re-decides them. Phases (leapfrog, Eq. (12), Liu & Liu 2003 section 4.4.3):
 ///   sort        fluid into cells (section 2.5), inlet layers placed and sorted
+///   air         every [air] period steps: the dry regions, the bubbles and their pressures
+///               (air/air_model.hpp); stops the run when a bubble is compressed past the model
 ///   predict     v_n, rho_n from the half step and the last step's rates; p from Eq. (11)
 ///               -> RankExchange::exchange_halo
 ///   ghosts      Type II ghosts from their detecting points, Eqs. (13)-(15); inlet pressure
-///   rates       continuity Eq. (6), momentum Eq. (7) with Eqs. (9), (10), (16)
+///   rates       continuity Eq. (6), momentum Eq. (7) with Eqs. (9), (10), (16); then the
+///               bubbles' pressure on the metal, Eq. (A2) of air/air_model.hpp
 ///   choose_dt   corrector, diagnostics, CFL / force / viscous limits -> RankExchange::min, max, sum
 ///   kick_drift  kick, drift and the wall guard's put-back and leak test
 ///               -> RankExchange::migrate
@@ -17,6 +20,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "ladle/air/air_model.hpp"
 #include "ladle/boundary/wall_guard.hpp"
 #include "ladle/domain/domain.hpp"
 #include "ladle/integrate/rank_exchange.hpp"
@@ -42,7 +46,7 @@ class Stepper {
 };
 
 /// Builds the step for `domain`'s settings. Sorts the domain's fixed ghosts into cell order
-/// (once). `guard` and `ranks` must outlive the stepper.
-std::unique_ptr<Stepper> make_stepper(Domain& domain, const WallGuard& guard, RankExchange& ranks);
+/// (once). `guard`, `ranks` and `air` (null: no air model) must outlive the stepper.
+std::unique_ptr<Stepper> make_stepper(Domain& domain, const WallGuard& guard, RankExchange& ranks, AirModel* air);
 
 }  // namespace ladle

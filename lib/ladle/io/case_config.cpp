@@ -363,7 +363,7 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   read_keys(mold, c, src, "mold", [](const CaseKey& k) { return k.only_2d; });
   mold.finish();
 
-  for (const char* section : {"particles", "fluid", "wall", "solver", "checkpoint", "post"}) {
+  for (const char* section : {"particles", "fluid", "wall", "solver", "air", "checkpoint", "post"}) {
     Section s(sub(section, section == std::string_view("particles")), section, name, c.mold_unit_scale);
     read_keys(s, c, src, section);
     s.finish();
@@ -371,6 +371,20 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   read_arrays(root, c, src);
   refuse_unknown_sections(root, name);
   return c;
+}
+
+std::vector<Box> CaseConfig::run_vent_boxes() const {
+  std::vector<Box> out;
+  for (const auto& v : vents) {
+    const Vec3 a = to_run(v.min), b = to_run(v.max);
+    Box box{a.cwiseMin(b), a.cwiseMax(b)};
+    if (dimension == 2) {
+      box.min.z() = -1.0;
+      box.max.z() = 1.0;
+    }
+    out.push_back(box);
+  }
+  return out;
 }
 
 CaseConfig read_case(const std::filesystem::path& case_file) {

@@ -69,6 +69,9 @@ struct CaseConfig {
   Real checkpoint_wall_interval = 600.0;  ///< s of wall-clock time between restart states, 0 = never
   Real checkpoint_time_interval = 0.0;    ///< s of simulated time between restart states, 0 = never
 
+  // [air], and [mold] permeability, wall_thickness (vents come from [[vent]] at start-up)
+  AirSettings air;
+
   // [post]
   Real critical_gate_velocity = 0.5; ///< m/s (Campbell, aluminium alloys)
 
@@ -84,6 +87,8 @@ struct CaseConfig {
   Vec3 to_run(const Vec3& p, bool /*direction*/ = false) const {
     return (dimension == 3 || !slice) ? p : slice->project(p);
   }
+  /// The vent boxes in run coordinates (2D: projected with to_run, z unbounded).
+  std::vector<Box> run_vent_boxes() const;
   std::filesystem::path mesh_dir() const { return output_dir / "mesh"; }
   std::filesystem::path run_dir() const { return output_dir / "run"; }
   std::filesystem::path post_dir() const { return output_dir / "post"; }

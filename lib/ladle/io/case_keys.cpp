@@ -35,6 +35,13 @@ constexpr KeyBinding member() {
           [](CaseConfig& c, const KeyValue& v) { from_value(v, c.*Member); }};
 }
 
+/// A member of a member: CaseConfig::air's keys.
+template <auto Outer, auto Inner>
+constexpr KeyBinding nested() {
+  return {[](const CaseConfig& c) { return to_value(c.*Outer.*Inner); },
+          [](CaseConfig& c, const KeyValue& v) { from_value(v, c.*Outer.*Inner); }};
+}
+
 /// [mold] units sets both the name and the scale.
 KeyBinding mold_units() {
   return {[](const CaseConfig& c) -> KeyValue { return c.mold_units; },
@@ -98,6 +105,13 @@ std::vector<CaseKey> case_and_mold_keys() {
       {.section = "mold", .name = "slice_offset", .type = T::Quantity, .quantity = Quantity::Length,
        .need = N::Required, .only_2d = true, .meaning = "2D only: position of the plane along its normal",
        .default_doc = "required in 2D", .bind = slice_offset()},
+      {.section = "mold", .name = "permeability", .type = T::Number, .range = kNotNegative,
+       .meaning = "Darcy permeability of the mold wall to air: a bubble against the wall loses air through it "
+                  "(sand molds, roughly 1e-11 to 1e-12 m²); 0 = a tight die or transparent mold",
+       .unit_doc = "m²", .bind = nested<&CaseConfig::air, &AirSettings::permeability>()},
+      {.section = "mold", .name = "wall_thickness", .type = T::Quantity, .quantity = Quantity::Length,
+       .range = kPositive, .meaning = "the air's path through a permeable mold wall to the outside (Darcy's length)",
+       .bind = nested<&CaseConfig::air, &AirSettings::wall_thickness>()},
   };
 }
 
@@ -206,6 +220,31 @@ std::vector<CaseKey> solver_keys() {
   };
 }
 
+std::vector<CaseKey> air_keys() {
+  using T = KeyType;
+  return {
+      {.section = "air", .name = "model", .type = T::Choice,
+       .choices = {{"bubbles", long(AirModelChoice::Bubbles)}, {"none", long(AirModelChoice::None)}},
+       .meaning = "`bubbles`: every closed dry region of the cavity is a bubble whose air pushes back on the metal "
+                  "(p V^κ = const); `none`: dry regions are vacuum and fill freely (for comparison)",
+       .bind = nested<&CaseConfig::air, &AirSettings::model>()},
+      {.section = "air", .name = "kappa", .range = KeyRange{.lo = 1, .hi = 1.67, .message = "must lie in [1, 1.67]"},
+       .meaning = "exponent κ of p V^κ = const: 1.4 adiabatic (air), 1 isothermal",
+       .bind = nested<&CaseConfig::air, &AirSettings::kappa>()},
+      {.section = "air", .name = "period", .type = T::Integer,
+       .range = KeyRange{.lo = 1, .message = "must be at least 1 (steps between detections)"},
+       .meaning = "steps between two detections of the dry regions (labels, volumes, pressures)",
+       .allowed_doc = "≥ 1",
+       .bind = nested<&CaseConfig::air, &AirSettings::period>()},
+      {.section = "air", .name = "atmospheric_pressure", .type = T::Quantity, .quantity = Quantity::Pressure,
+       .range = kPositive, .meaning = "absolute pressure of vented air and of air when its bubble closes",
+       .bind = nested<&CaseConfig::air, &AirSettings::atmospheric_pressure>()},
+      {.section = "air", .name = "temperature", .type = T::Number, .range = kPositive,
+       .meaning = "air temperature at closure: its density is p_atm / (R T), R = 287.05 J/(kg K)", .unit_doc = "K",
+       .bind = nested<&CaseConfig::air, &AirSettings::temperature>()},
+  };
+}
+
 std::vector<CaseKey> output_keys() {
   using T = KeyType;
   using Q = Quantity;
@@ -278,7 +317,7 @@ std::vector<CaseKey> array_keys() {
 
 std::vector<CaseKey> all_keys() {
   std::vector<CaseKey> keys;
-  for (auto part : {case_and_mold_keys, material_keys, solver_keys, output_keys, array_keys})
+  for (auto part : {case_and_mold_keys, material_keys, solver_keys, air_keys, output_keys, array_keys})
     for (auto& k : part()) keys.push_back(std::move(k));
   return keys;
 }

@@ -26,7 +26,7 @@
 
 namespace ladle {
 
-inline constexpr std::uint32_t kStateFileVersion = 2;  // 2: no copies of the last step's rates (a_prev, drho_prev)
+inline constexpr std::uint32_t kStateFileVersion = 3;  // 2: no copies of the last step's rates; 3: the air model's bubbles
 
 /// A state file that cannot be used: missing, truncated, damaged or of another version.
 struct StateFileError : std::runtime_error {

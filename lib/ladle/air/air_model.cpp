@@ -1,0 +1,446 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/air/air_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "ladle/kernels/cubic_spline.hpp"
+#include "ladle/voids/regions.hpp"
+
+namespace ladle {
+
+AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness,
+                   int periodic_axis)
+    : settings_(settings), mask_(std::move(mask)), dx_(dx), h_(h), stiffness_(liquid_stiffness) {
+  reference_ = reference_colour(mask_, h_);
+  const Index n = mask_.n_cells();
+  open_cell_.assign(size_t(n), 0);
+  for (Index c = 0; c < n; ++c) {
+    if (!mask_.inside[size_t(c)]) continue;
+    auto [i, j, k] = mask_.ijk(c);
+    std::array<int, 3> ijk{i, j, k};
+    bool open = false;
+    for (int a = 0; a < mask_.dimension; ++a)
+      if (a != periodic_axis && (ijk[a] == 0 || ijk[a] == mask_.cells[a] - 1)) open = true;
+    // Within half a cell of a vent box, as ladle-post has it (a box drawn in the mold just
+    // beyond the cavity wall still catches the air against that wall).
+    for (const Box& b : settings_.vents) open = open || near_box(mask_.centre(c), b, mask_.spacing, mask_.dimension);
+    open_cell_[size_t(c)] = open;
+  }
+  // Regions below (2 dx)^d are below resolution, as in ladle-post. A bubble carries a pressure
+  // once it holds a kernel support (a disc or ball of radius 2h): the colour smears the surface
+  // over 2h on either side, so a smaller bubble has no dry core and its measured volume swings
+  // with every particle that passes it.
+  min_bubble_cells_ = Index(std::ceil(std::pow(2.0 * dx_, mask_.dimension) / mask_.cell_volume() - 1e-9));
+  film_cells_ = film_cells(dx_, mask_.spacing);
+  const Real support = 2.0 * h_;
+  resolution_volume_ = mask_.dimension == 2 ? std::numbers::pi * support * support
+                                            : 4.0 / 3.0 * std::numbers::pi * support * support * support;
+  tracker_ = BubbleTracker(settings_.atmospheric_pressure, settings_.atmospheric_density(), settings_.kappa,
+                           mask_.cell_volume());
+  // W and grad W(x - x_c) at the offsets of the cells within 2h: x - x_c = -offset * spacing.
+  const CubicSpline kernel(h_, mask_.dimension);
+  reach_ = int(std::ceil(2.0 * h_ / mask_.spacing));
+  const int kr = mask_.dimension == 3 ? reach_ : 0;
+  for (int dk = -kr; dk <= kr; ++dk)
+    for (int dj = -reach_; dj <= reach_; ++dj)
+      for (int di = -reach_; di <= reach_; ++di) {
+        const Vec3 r = -mask_.spacing * Vec3(di, dj, dk);
+        if (r.norm() < 2.0 * h_) stencil_.push_back({di, dj, dk, kernel.w(r.norm()), kernel.grad_factor(r.norm()) * r});
+      }
+}
+
+DryRegions AirModel::classify(const std::vector<std::uint8_t>& dry) const {
+  DryRegions out;
+  int count = 0;
+  out.label = label_components(mask_, dry, &count);
+  const size_t nr = size_t(count);
+  out.cells.assign(nr, 0);
+  out.centroid.assign(nr, Vec3::Zero());
+  out.wall_faces.assign(nr, 0);
+  std::vector<std::uint8_t> open(nr, 0);
+  const int nx = mask_.cells[0], ny = mask_.cells[1], nz = mask_.cells[2];
+  const Index sy = nx, sz = Index(nx) * ny;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Index c = mask_.index(i, j, k);
+        const int l = out.label[size_t(c)];
+        if (l < 0) continue;
+        ++out.cells[size_t(l)];
+        out.centroid[size_t(l)] += mask_.centre(c);
+        open[size_t(l)] |= open_cell_[size_t(c)];
+        // Faces shared with the mold (a face on the grid's edge is open, not mold).
+        auto mold = [&](bool in_grid, Index m) { return in_grid && !mask_.inside[size_t(m)] ? 1 : 0; };
+        Index faces = mold(i > 0, c - 1) + mold(i + 1 < nx, c + 1) + mold(j > 0, c - sy) + mold(j + 1 < ny, c + sy);
+        if (mask_.dimension == 3) faces += mold(k > 0, c - sz) + mold(k + 1 < nz, c + sz);
+        out.wall_faces[size_t(l)] += faces;
+      }
+  out.kind.resize(nr);
+  for (size_t r = 0; r < nr; ++r) {
+    out.centroid[r] /= Real(out.cells[r]);
+    out.kind[r] = open[r] ? DryKind::Vented
+                  : out.cells[r] < min_bubble_cells_ ? DryKind::BelowResolution
+                                                     : DryKind::Bubble;
+  }
+  return out;
+}
+
+void AirModel::leak_through_walls(Real elapsed) {
+  if (settings_.permeability <= 0 || elapsed <= 0) return;
+  const Real p_atm = settings_.atmospheric_pressure;
+  const Real conductance = settings_.permeability / (AirSettings::kAirViscosity * settings_.wall_thickness) /
+                           (2.0 * AirSettings::kAirGasConstant * settings_.temperature);
+  for (Bubble& b : tracker_.bubbles()) {
+    const Real area = Real(b.wall_faces) * mask_.face_area();
+    const Real dm = conductance * area * (b.pressure * b.pressure - p_atm * p_atm) * elapsed;  // Eq. (A3)
+    const Real at_atm = tracker_.atmospheric_density() * b.volume;
+    // Explicit, and never past the atmosphere's state: the leak stops there.
+    const Real m = dm > 0 ? std::max(b.air_mass - dm, std::min(b.air_mass, at_atm))
+                          : std::min(b.air_mass - dm, std::max(b.air_mass, at_atm));
+    wall_leak_mass_ += b.air_mass - m;
+    b.air_mass = m;
+    b.pressure = tracker_.pressure(m, b.volume);
+  }
+}
+
+void AirModel::detect(std::span<const Vec3> x, std::span<const Real> volume, Real time) {
+  if (detected_) leak_through_walls(time - last_time_);
+  const std::vector<float> colour = colour_field(mask_, x, volume, h_);
+  const std::vector<std::uint8_t> dry =
+      open_dry_cells(mask_, dry_cells(mask_, wet_cells(mask_, colour, 0.5, &reference_)), film_cells_);
+  tracker_.update(classify(dry), time, events_);
+  build_fields(&colour);
+  last_time_ = time;
+  detected_ = true;
+}
+
+namespace {
+
+/// Breadth-first layers from the cells where `value` >= 0 (or != `unset`) into the cells that
+/// `may_enter` allows, `layers` deep: each reached cell takes the value of the cell it was
+/// reached from, and its layer goes to `depth`. Deterministic: cells in index order per layer.
+template <class MayEnter>
+void spread(const CavityMask& m, std::vector<int>& value, std::vector<std::uint8_t>& depth, int layers, int unset,
+            MayEnter may_enter) {
+  std::vector<Index> front, next;
+  for (Index c = 0; c < m.n_cells(); ++c)
+    if (value[size_t(c)] != unset) front.push_back(c);
+  for (int layer = 1; layer <= layers && !front.empty(); ++layer) {
+    next.clear();
+    for (Index c : front) {
+      auto [i, j, k] = m.ijk(c);
+      const std::array<int, 3> ijk{i, j, k};
+      for (int a = 0; a < m.dimension; ++a)
+        for (int s : {-1, 1}) {
+          std::array<int, 3> q = ijk;
+          q[a] += s;
+          if (q[a] < 0 || q[a] >= m.cells[a]) continue;
+          const Index n = m.index(q[0], q[1], q[2]);
+          if (value[size_t(n)] != unset || !may_enter(n)) continue;
+          value[size_t(n)] = value[size_t(c)];
+          depth[size_t(n)] = std::uint8_t(layer);
+          next.push_back(n);
+        }
+    }
+    front.swap(next);
+  }
+}
+
+}  // namespace
+
+void AirModel::build_fields(const std::vector<float>* colour) {
+  const Index n = mask_.n_cells();
+  const auto& tags = tracker_.cell_tags();
+  auto& bubbles = tracker_.bubbles();
+  const bool fresh_regions = colour != nullptr;
+  owner_.clear();
+  volume_field_.clear();
+  force_field_.clear();
+  if (fresh_regions) source_weight_.clear();
+  if (bubbles.empty() || Index(tags.size()) != n) return;
+  std::vector<std::uint8_t> depth(size_t(n), 0);
+  // The band: the bubble's cells and the cavity cells within 2h, which hold its surface's
+  // whole colour transition; the fields reach 2h past it.
+  owner_.assign(size_t(n), -1);
+  for (Index c = 0; c < n; ++c)
+    if (tags[size_t(c)] >= 0) owner_[size_t(c)] = tags[size_t(c)];
+  spread(mask_, owner_, depth, reach_, -1, [&](Index c) { return mask_.inside[size_t(c)] != 0; });
+  std::vector<std::uint8_t> in_band(size_t(n), 0);
+  for (Index c = 0; c < n; ++c) in_band[size_t(c)] = owner_[size_t(c)] >= 0;
+  spread(mask_, owner_, depth, 2 * reach_ + 1, -1, [](Index) { return true; });
+  const Real vc = mask_.cell_volume();
+  auto corrected = [&](Index c) {
+    const float ref = reference_[size_t(c)];
+    return ref > 0.05f && ref < 1.0f ? ref : 1.0f;
+  };
+  if (fresh_regions) {
+    // B_b's weights: the band's dry fraction 1 - C/C_ref, and in the mold cells that of their
+    // nearest cavity cell (the ghosts beside dry cells see no fluid; those beside wet ones do).
+    source_weight_.assign(size_t(n), 0.0f);
+    // (Only the band's cells seed the spread: the mold cells beside other cavity cells keep 0.)
+    std::vector<int> nearest(size_t(n), -1);
+    for (Index c = 0; c < n; ++c)
+      if (mask_.inside[size_t(c)]) nearest[size_t(c)] = in_band[size_t(c)] ? int(c) : -2;
+    std::vector<std::uint8_t> mold_depth(size_t(n), 0);
+    spread(mask_, nearest, mold_depth, reach_, -1, [&](Index c) { return !mask_.inside[size_t(c)]; });
+    for (int& v : nearest) v = v == -2 ? -1 : v;
+    for (Index c = 0; c < n; ++c) {
+      const int from = nearest[size_t(c)];
+      if (from < 0 || owner_[size_t(c)] != owner_[size_t(from)]) continue;
+      source_weight_[size_t(c)] = float(std::clamp(1.0 - (*colour)[size_t(from)] / corrected(from), 0.0, 1.0));
+    }
+    for (Bubble& b : bubbles) {
+      b.detected_volume = 0;
+      b.liquid_pending = true;
+    }
+    for (Index c = 0; c < n; ++c)
+      if (in_band[size_t(c)]) bubbles[size_t(owner_[size_t(c)])].detected_volume += vc;
+  }
+  volume_field_.assign(size_t(n), 0.0f);
+  force_field_.assign(size_t(n), Eigen::Vector3f::Zero());
+  wet_field_.assign(fresh_regions ? size_t(n) : 0, 0.0f);
+  const auto& cells = mask_.cells;
+  // The sums change only within 2h of a change of owner, weight or band: elsewhere S_b is the
+  // cell's weight (the kernel sums to 1 over the grid) and grad S_b is 0.
+  std::vector<std::uint8_t> change(size_t(n), 0);
+  for (Index c = 0; c < n; ++c) {
+    if (owner_[size_t(c)] < 0) continue;
+    auto [i, j, k] = mask_.ijk(c);
+    const std::array<int, 3> ijk{i, j, k};
+    for (int a = 0; a < mask_.dimension && !change[size_t(c)]; ++a)
+      for (int sgn : {-1, 1}) {
+        std::array<int, 3> q = ijk;
+        q[a] += sgn;
+        if (q[a] < 0 || q[a] >= cells[a]) {
+          change[size_t(c)] = 1;
+          break;
+        }
+        const Index m = mask_.index(q[0], q[1], q[2]);
+        if (owner_[size_t(m)] != owner_[size_t(c)] || source_weight_[size_t(m)] != source_weight_[size_t(c)] ||
+            in_band[size_t(m)] != in_band[size_t(c)] || reference_[size_t(m)] != reference_[size_t(c)]) {
+          change[size_t(c)] = 1;
+          break;
+        }
+      }
+  }
+  const std::vector<std::uint8_t> compute = dilate_cells(mask_, change, reach_);
+  Real kernel_sum = 0;
+  for (const Offset& o : stencil_) kernel_sum += vc * o.w;
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (Index c = 0; c < n; ++c) {
+    const int b = owner_[size_t(c)];
+    if (b < 0) continue;
+    if (!compute[size_t(c)]) {
+      volume_field_[size_t(c)] = float(source_weight_[size_t(c)] * kernel_sum);
+      if (fresh_regions && in_band[size_t(c)]) wet_field_[size_t(c)] = float(vc / corrected(c) * kernel_sum / vc);
+      continue;
+    }
+    auto [i, j, k] = mask_.ijk(c);
+    Real sum = 0, wet = 0;
+    Vec3 f = Vec3::Zero();
+    for (const Offset& o : stencil_) {
+      const int p = i + o.di, q = j + o.dj, r = k + o.dk;
+      if (p < 0 || q < 0 || r < 0 || p >= cells[0] || q >= cells[1] || r >= cells[2]) continue;
+      const Index m = mask_.index(p, q, r);
+      if (owner_[size_t(m)] != b) continue;
+      const Real w = source_weight_[size_t(m)];
+      sum += w * vc * o.w;
+      f += w * vc * o.grad;
+      if (fresh_regions && in_band[size_t(m)]) wet += vc / corrected(m) * o.w;
+    }
+    volume_field_[size_t(c)] = float(sum);
+    force_field_[size_t(c)] = f.cast<float>();
+    if (fresh_regions) wet_field_[size_t(c)] = float(wet);
+  }
+}
+
+int AirModel::interpolate(const Vec3& x, Real* s, Vec3* f, Real* wet) const {
+  if (owner_.empty()) return -1;
+  const int d = mask_.dimension;
+  const auto& cells = mask_.cells;
+  std::array<int, 3> i0{0, 0, 0}, near{0, 0, 0};
+  std::array<Real, 3> w1{0, 0, 0};
+  for (int a = 0; a < d; ++a) {
+    const Real u = (x[a] - mask_.origin[a]) / mask_.spacing - 0.5;
+    const Real fl = std::floor(u);
+    i0[a] = int(fl);
+    w1[a] = u - fl;
+    near[a] = w1[a] < 0.5 ? i0[a] : i0[a] + 1;
+    if (near[a] < 0 || near[a] >= cells[a]) return -1;
+  }
+  const int b = owner_[size_t(mask_.index(near[0], near[1], near[2]))];
+  if (b < 0) return -1;
+  // Multi-linear between the 2^d cell centres around x, over those of the same bubble.
+  Real wsum = 0, sv = 0, wv = 0;
+  Vec3 fv = Vec3::Zero();
+  const bool with_wet = wet && !wet_field_.empty();
+  for (int dz = 0; dz <= (d == 3 ? 1 : 0); ++dz)
+    for (int dy = 0; dy <= 1; ++dy)
+      for (int dxc = 0; dxc <= 1; ++dxc) {
+        const int ci = i0[0] + dxc, cj = i0[1] + dy, ck = d == 3 ? i0[2] + dz : 0;
+        if (ci < 0 || cj < 0 || ck < 0 || ci >= cells[0] || cj >= cells[1] || ck >= cells[2]) continue;
+        const size_t c = size_t(mask_.index(ci, cj, ck));
+        if (owner_[c] != b) continue;
+        Real w = (dxc ? w1[0] : 1 - w1[0]) * (dy ? w1[1] : 1 - w1[1]);
+        if (d == 3) w *= dz ? w1[2] : 1 - w1[2];
+        wsum += w;
+        sv += w * volume_field_[c];
+        fv += w * force_field_[c].cast<Real>();
+        if (with_wet) wv += w * wet_field_[c];
+      }
+  *s = sv / wsum;  // wsum > 0: the nearest corner is one of them
+  *f = fv / wsum;
+  if (with_wet) *wet = wv / wsum;
+  return b;
+}
+
+void AirModel::push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a, size_t n, const Vec3* inlet_x,
+                          const Real* inlet_inside, size_t ni) {
+  auto& bubbles = tracker_.bubbles();
+  if (bubbles.empty() || owner_.empty()) return;
+  // The fluid, then the inlet layers: they cross the gate steadily (the fluid grows a layer at
+  // a time), so the bubbles' volumes see the metal enter smoothly. They are not pushed.
+  const size_t total = n + ni;
+  particle_owner_.resize(total);
+  particle_liquid_.resize(total);
+  particle_force_.resize(n);
+  const bool first = !wet_field_.empty();  // the first step of a detection
+  particle_wet_.resize(first ? total : 0);
+#pragma omp parallel for schedule(static) if (total > 4096)
+  for (size_t i = 0; i < total; ++i) {
+    Real s = 0, wet = 0;
+    Vec3 f = Vec3::Zero();
+    const bool fluid = i < n;
+    particle_owner_[i] = interpolate(fluid ? x[i] : inlet_x[i - n], &s, &f, first ? &wet : nullptr);
+    const Real volume = fluid ? m[i] / rho[i] : inlet_inside[i - n];
+    particle_liquid_[i] = volume * s;
+    if (fluid) particle_force_[i] = f;
+    // The wall correction of D_b is for particles in the cavity; the inlet's part in it is exact.
+    if (first) particle_wet_[i] = volume * (fluid ? wet : s);
+  }
+  // Eq. (A2), summed in particle order (the same for every thread count).
+  std::vector<Real> liquid(bubbles.size(), 0.0), wet(bubbles.size(), 0.0);
+  for (size_t i = 0; i < total; ++i)
+    if (particle_owner_[i] >= 0) {
+      liquid[size_t(particle_owner_[i])] += particle_liquid_[i];
+      if (first) wet[size_t(particle_owner_[i])] += particle_wet_[i];
+    }
+  wet_field_.clear();
+  for (size_t b = 0; b < bubbles.size(); ++b) {
+    Bubble& bub = bubbles[b];
+    if (bub.liquid_pending) {
+      bub.detected_volume -= wet[b];
+      bub.detected_liquid = liquid[b];
+      bub.liquid_pending = false;
+    }
+    // The floor keeps Eq. (A1) finite for a bubble that is all but gone until the next detection.
+    bub.volume = std::max(bub.detected_volume - 2.0 * (liquid[b] - bub.detected_liquid), 1e-3 * resolution_volume_);
+    // Below a kernel support's volume the measure cannot resolve the bubble: its air stays at the
+    // atmosphere's state, and a bubble that grows past it closes then.
+    if (bub.fresh || bub.volume < resolution_volume_) {
+      bub.air_mass = tracker_.atmospheric_density() * bub.volume;
+      bub.fresh = false;
+    }
+    bub.pressure = tracker_.pressure(bub.air_mass, bub.volume);
+  }
+  const Real p_atm = settings_.atmospheric_pressure;
+  push_gauge_.resize(bubbles.size());
+  for (size_t b = 0; b < bubbles.size(); ++b) push_gauge_[b] = resolved_fraction(bubbles[b].volume) * (bubbles[b].pressure - p_atm);
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (size_t i = 0; i < n; ++i) {
+    const int b = particle_owner_[i];
+    if (b < 0) continue;
+    a[i] -= (2.0 * push_gauge_[size_t(b)] / rho[i]) * particle_force_[i];  // Eq. (A3)
+  }
+}
+
+Real AirModel::resolved_fraction(Real volume) const {
+  return std::clamp((volume - 4.0 * resolution_volume_) / (12.0 * resolution_volume_), 0.0, 1.0);
+}
+
+std::optional<std::string> AirModel::limit_exceeded() const {
+  const Real limit = 0.5 * stiffness_;
+  for (const Bubble& b : tracker_.bubbles()) {
+    const Real gauge = b.pressure - settings_.atmospheric_pressure;
+    if (resolved_fraction(b.volume) * gauge <= limit) continue;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "air: bubble %d at (%.4g, %.4g, %.4g) m is compressed to %.4g kPa (gauge %.4g kPa), past half the "
+                  "liquid's stiffness rho0 c0^2/7 = %.4g kPa, where the weakly compressible metal cannot hold it "
+                  "back; %s",
+                  b.id, b.centroid.x(), b.centroid.y(), b.centroid.z(), b.pressure / 1e3, gauge / 1e3,
+                  stiffness_ / 1e3,
+                  settings_.vents.empty() ? "the cavity has no [[vent]]: add one where the air gathers"
+                                          : "add a [[vent]] where this air gathers, or raise [fluid] sound_speed");
+    return std::string(buf);
+  }
+  return std::nullopt;
+}
+
+Real AirModel::air_mass() const {
+  Real m = 0;
+  for (const Bubble& b : tracker_.bubbles()) m += b.air_mass;
+  return m;
+}
+
+void AirModel::write_state(StateWriter& out) const {
+  tracker_.write_state(out);
+  out.put(last_time_);
+  out.put<std::uint8_t>(detected_);
+  out.put(wall_leak_mass_);
+  // B_b's weights (from the last detection's colour), as (cell, weight) pairs.
+  std::vector<Index> cells;
+  std::vector<float> weights;
+  for (size_t c = 0; c < source_weight_.size(); ++c)
+    if (source_weight_[c] != 0.0f) cells.push_back(Index(c)), weights.push_back(source_weight_[c]);
+  out.put<std::uint8_t>(!source_weight_.empty());
+  out.put_vector(cells);
+  out.put_vector(weights);
+  out.put<std::uint64_t>(events_.size());
+  for (const BubbleEvent& e : events_) {
+    out.put(e.time);
+    out.put(e.id);
+    out.put_string(e.what);
+    BubbleTracker::write_bubble(out, e.last);
+  }
+}
+
+void AirModel::read_state(StateReader& in) {
+  tracker_.read_state(in);
+  if (!tracker_.cell_tags().empty() && Index(tracker_.cell_tags().size()) != mask_.n_cells())
+    throw StateFileError("air: the bubble cells are of another cavity grid");
+  last_time_ = in.get<Real>();
+  detected_ = in.get<std::uint8_t>() != 0;
+  wall_leak_mass_ = in.get<Real>();
+  const bool have_weights = in.get<std::uint8_t>() != 0;
+  std::vector<Index> cells;
+  std::vector<float> weights;
+  in.get_vector(cells);
+  in.get_vector(weights);
+  source_weight_.assign(have_weights ? size_t(mask_.n_cells()) : 0, 0.0f);
+  if (cells.size() != weights.size()) throw StateFileError("air: bad bubble weights");
+  for (size_t k = 0; k < cells.size(); ++k) {
+    if (cells[k] < 0 || size_t(cells[k]) >= source_weight_.size()) throw StateFileError("air: bad bubble weights");
+    source_weight_[size_t(cells[k])] = weights[k];
+  }
+  events_.resize(in.get<std::uint64_t>());
+  for (BubbleEvent& e : events_) {
+    e.time = in.get<Real>();
+    e.id = in.get<int>();
+    e.what = in.get_string();
+    e.last = BubbleTracker::read_bubble(in);
+  }
+  build_fields(nullptr);
+}
+
+size_t AirModel::memory_bytes() const {
+  auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(tracker_.cell_tags()) + c(owner_) +
+         c(volume_field_) + c(force_field_) + c(wet_field_) + c(source_weight_) + c(stencil_) + c(particle_owner_) + c(particle_wet_) +
+         c(particle_liquid_) + c(particle_force_);
+}
+
+}  // namespace ladle

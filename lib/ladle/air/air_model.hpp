@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Entrapped air with a pressure: the adiabatic bubble model (issue 15; FLOW-3D's "adiabatic
+/// bubbles" are the commercial precedent, Hirt 2013). No equation of it is in the seed paper,
+/// which has no air; docs/architecture.md lists it among the departures.
+///
+/// Every `period` steps the solver labels the dry regions of the cavity with ladle-post's
+/// wet/dry rule (voids/cavity_grid.hpp: the colour function on the dx/2 cavity grid, wall
+/// corrected), the dry cells opened by dx (voids/regions.hpp: a liquid film of one or two
+/// particles, which the colour reads as broken, joins no regions; without it the seed fill's
+/// lower pores vented through their splashing cover 20 times and lost half their area). A region that touches a [[vent]] box or the grid's open border is vented
+/// (gauge 0); a region smaller than (2 dx)^d is below resolution (gauge 0); every other region
+/// is a bubble (air/bubbles.hpp) with the pressure of Eq. (A1):
+///   p_b = p_atm (m_b / (rho_atm V_b))^kappa.
+///
+/// The labels are refreshed every `period` steps, the volumes every step. A count of dry cells
+/// moves in steps of a cell, and a pressure held for `period` steps lags the bubble's own
+/// oscillation: both drive the bubble and the liquid under it unstable (a 2 % volume step is
+/// 3 kPa). So each detection fixes, per bubble b, the weights w_c of its missing neighbours:
+/// the dry fraction 1 - C/C_ref (clamped to [0, 1]) of its cells and of the cavity cells within
+/// 2h of them, and in the mold cells that of their nearest cavity cell (the Type II ghosts
+/// beside dry cells see no fluid and are inactive; those beside wet ones stand for liquid).
+/// With S_b(x) = sum_c w_c V_c W(x - x_c), the smoothed dry fraction (1/2 on the bubble's
+/// surface wherever the surface lies in its cells), and L_b = sum_i V_i S_b(x_i) over the fluid
+/// (V_i = m_i / rho_i) and the inlet layers (V_i: the part of a particle's dx layer past its
+/// gate's plane; the layers cross it steadily, while the fluid grows a layer at a time):
+///   V_b(t) = V_b(t_d) - 2 (L_b(t) - L_b(t_d)),                                   (A2)
+/// t_d the detection. Liquid that moves into the bubble by d A raises L_b by S_b d A = d A / 2 at
+/// its surface. V_b(t_d) is the integral of 1 - C/C_ref (ladle-post's wall-corrected dry
+/// fraction) over the bubble's cells and the cavity cells within 2h of them, which hold the
+/// surface's whole colour transition: sum_c V_c - sum_i V_i D_b(x_i), D_b the smoothed
+/// indicator of that band weighted by 1/C_ref.
+///
+/// The gauge pressure acts on the metal as the pressure of the missing neighbours at the
+/// bubble's side of its surface. With the symmetric pressure term of Eq. (7), a missing
+/// neighbour j at pressure P adds -m_j (P/rho_i^2 + P/rho_j^2) grad_i W_ij; with the weighted
+/// cells standing for the missing particles (m_j / rho_j = w_c V_c, rho_j = rho_i):
+///   a_i += -(2 (p_b - p_atm) / rho_i) grad S_b(x_i),                              (A3)
+/// which is also minus the gradient of the air's energy (dE = -(p_b - p_atm) dV_b) with V_b of
+/// Eq. (A2): the coupling conserves energy, and the force acts where the volume is measured.
+/// A bubble at p_atm exerts no force; over a flat surface of area A the force sums to
+/// (p_b - p_atm) A (tested); a droplet inside a bubble is pressed alike from every side. S_b and
+/// its gradient are computed at the cell centres at each detection and interpolated
+/// (multi-linear) at the particles. A bubble smaller than a kernel support (a disc or ball of
+/// radius 2h: 21 dx^2, 74 dx^3) stays at the atmosphere's state: the colour smears a surface
+/// over 2h on either side, so such a bubble has no dry core and its volume swings with each
+/// particle that passes (a 4 dx^2 bubble riding the seed fill's jet read 2.3 to 4.1 bar). Its
+/// push on the metal starts at four supports' volume and rises linearly to the whole gauge
+/// pressure at sixteen (340 dx^2 in 2D, a ball of 8 h radius in 3D): in the seed fill's splash
+/// zone, pockets of 20 to 200 dx^2 among the droplets read -8 to +60 kPa from one detection to
+/// the next and threw their particles at up to 5e4 m/s^2 (the run stopped at 0.39 s). Their
+/// pressures are still reported.
+///
+/// Between detections a permeable mold wall (Darcy, isothermal ideal gas through a wall of
+/// thickness L) lets a bubble's air out (or in) at
+///   dm/dt = -(k / (mu_air L)) A_wall (p_b^2 - p_atm^2) / (2 R T),               (A4)
+/// with A_wall the faces its cells share with the mold.
+///
+/// The model holds while the liquid's compression under the gauge pressure, about
+/// (p_b - p_atm)/(rho0 c0^2), stays small: the run stops with one line when a bubble's gauge
+/// pressure passes half of the Tait stiffness B = rho0 c0^2 / 7 (the liquid then gives up 6 %
+/// of its volume), before the solver blows up.
+#include <cmath>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ladle/air/bubbles.hpp"
+#include "ladle/core/case_types.hpp"
+#include "ladle/io/state_file.hpp"
+#include "ladle/voids/cavity_grid.hpp"
+
+namespace ladle {
+
+class AirModel {
+ public:
+  /// `mask` is the cavity on its grid (cavity.vti); `dx`, `h` the particle spacing and the
+  /// smoothing length; `liquid_stiffness` the Tait B (Pa); `periodic_axis` (-1 none) is not an
+  /// open border.
+  AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness, int periodic_axis);
+
+  const AirSettings& settings() const { return settings_; }
+  /// Whether step `step` starts with a detection.
+  bool due(std::int64_t step) const { return step % settings_.period == 0; }
+  /// Labels the dry regions of the fluid particles `x` with volumes m/rho at `time`, carries
+  /// the bubbles' air (Eq. (A4) since the last detection first), and builds each bubble's
+  /// region, volume and force fields.
+  void detect(std::span<const Vec3> x, std::span<const Real> volume, Real time);
+  /// Every step, for the fluid particles [0, n) at positions `x` with mass `m` and density
+  /// `rho`, and the `ni` inlet-layer particles at `inlet_x` with `inlet_inside` of their
+  /// volume past their gate's plane: each bubble's volume by Eq. (A2), its pressure by
+  /// Eq. (A1), and the pressure's force, Eq. (A3), added to the fluid's `a`. With ranks, the
+  /// per-bubble sums are a reduction here.
+  void push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a, size_t n, const Vec3* inlet_x = nullptr,
+                  const Real* inlet_inside = nullptr, size_t ni = 0);
+
+  const std::vector<Bubble>& bubbles() const { return tracker_.bubbles(); }
+  BubbleTracker& tracker() { return tracker_; }
+  const BubbleTracker& tracker() const { return tracker_; }
+  /// Events since the last call.
+  std::vector<BubbleEvent> take_events() { return std::exchange(events_, {}); }
+  /// The one-line reason to stop when a bubble is compressed past the model's limit, else empty.
+  std::optional<std::string> limit_exceeded() const;
+  Real last_detection_time() const { return last_time_; }
+  /// Total air in bubbles now, kg (2D: kg/m).
+  Real air_mass() const;
+  /// Air let out through permeable walls so far.
+  Real wall_leak_mass() const { return wall_leak_mass_; }
+  const CavityMask& mask() const { return mask_; }
+  /// Per cell: the bubble whose fields the cell holds (an index into bubbles()), or -1.
+  const std::vector<int>& field_owner() const { return owner_; }
+
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
+  /// Bytes held (container capacities); bytes_per_cell() of them scale with the grid.
+  size_t memory_bytes() const;
+  static constexpr size_t bytes_per_cell() {
+    return sizeof(std::uint8_t) /*inside*/ + sizeof(float) /*distance*/ + sizeof(float) /*reference*/ +
+           sizeof(std::uint8_t) /*open*/ + sizeof(int) /*tags*/ + sizeof(int) /*owner*/ + sizeof(float) /*S*/ +
+           3 * sizeof(float) /*grad S*/;
+  }
+
+ private:
+  DryRegions classify(const std::vector<std::uint8_t>& dry) const;
+  void leak_through_walls(Real elapsed);
+  /// owner_, volume_field_, force_field_ from the tracker's cell tags and source_weight_; with
+  /// the detection's `colour`, source_weight_ and wet_field_ first, for each bubble's detected
+  /// volume at the step's first sum (resuming has weights and volumes from the checkpoint).
+  void build_fields(const std::vector<float>* colour);
+  /// The field values at x: S_b and grad S_b of the bubble owning x's nearest cell (-1: none).
+  int interpolate(const Vec3& x, Real* s, Vec3* f, Real* wet) const;
+  /// 0 below four kernel supports' volume, rising to 1 at sixteen: the share of a bubble's
+  /// gauge pressure that pushes the metal.
+  Real resolved_fraction(Real volume) const;
+  std::vector<Real> push_gauge_;       ///< scratch: per bubble, the gauge pressure that pushes
+  std::vector<int> particle_owner_;    ///< scratch of push_fluid
+  std::vector<Real> particle_liquid_;  ///< scratch: V_i S_b(x_i)
+  std::vector<Vec3> particle_force_;   ///< scratch: grad S_b(x_i)
+  std::vector<Real> particle_wet_;     ///< scratch: V_i D_b(x_i)
+
+  AirSettings settings_;
+  CavityMask mask_;
+  Real dx_, h_, stiffness_;
+  int reach_ = 1;                        ///< cells within the kernel support 2h
+  std::vector<float> reference_;         ///< colour of the full cavity (wall correction)
+  std::vector<std::uint8_t> open_cell_;  ///< cells in reach of a vent box or on an open border
+  Real resolution_volume_ = 0;  ///< a kernel support's volume: smaller bubbles are at p_atm
+  Index min_bubble_cells_ = 1;
+  int film_cells_ = 0;  ///< open_dry_cells' radius
+  BubbleTracker tracker_;
+  std::vector<BubbleEvent> events_;
+  Real last_time_ = 0;
+  bool detected_ = false;
+  Real wall_leak_mass_ = 0;
+  struct Offset {
+    int di, dj, dk;
+    Real w;       ///< W(x - x_c) for the cell at this offset
+    Vec3 grad;    ///< grad W(x - x_c)
+  };
+  std::vector<Offset> stencil_;
+  // The fields of Eqs. (A2), (A3), from the last detection (rebuilt on resume, never saved).
+  std::vector<int> owner_;
+  std::vector<float> volume_field_;  ///< S_b
+  std::vector<Eigen::Vector3f> force_field_;  ///< grad S_b
+  std::vector<float> wet_field_;     ///< D_b, from a detection to the step's first sum
+  std::vector<float> source_weight_; ///< per cell: its weight in B_b (saved: it needs the colour)
+};
+
+}  // namespace ladle

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/voids/cavity_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ladle/core/error.hpp"
+#include "ladle/kernels/cubic_spline.hpp"
+
+namespace ladle {
+
+Vec3 CavityMask::centre(Index c) const {
+  auto [i, j, k] = ijk(c);
+  Vec3 p = origin + spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
+  if (dimension == 2) p.z() = 0.0;
+  return p;
+}
+
+Index CavityMask::cavity_cells() const {
+  Index n = 0;
+  for (auto v : inside) n += v ? 1 : 0;
+  return n;
+}
+
+bool CavityMask::on_border(int i, int j, int k) const {
+  if (i == 0 || j == 0 || i == cells[0] - 1 || j == cells[1] - 1) return true;
+  return dimension == 3 && (k == 0 || k == cells[2] - 1);
+}
+
+CavityMask cavity_mask_from_grid(const ImageGrid& grid, int dimension, const std::string& file) {
+  const PointField* f = grid.find("cavity");
+  if (!f) throw InputError(file, "cell field 'cavity'", "is missing (not a cavity.vti from ladle-mesh?)");
+  if (f->components != 1 || Index(f->values.size()) != grid.n_cells())
+    throw InputError(file, "cell field 'cavity'", "has the wrong size");
+  if (dimension == 2 && grid.cells[2] != 1)
+    throw InputError(file, "", "the case is 2D but the cavity grid has " + std::to_string(grid.cells[2]) + " cells along z");
+  CavityMask m;
+  m.origin = grid.origin;
+  m.spacing = grid.spacing;
+  m.cells = grid.cells;
+  m.dimension = dimension;
+  m.inside.resize(f->values.size());
+  for (size_t c = 0; c < f->values.size(); ++c) m.inside[c] = f->values[c] > 0.5 ? 1 : 0;
+  if (const PointField* d = grid.find("signed_distance"); d && d->components == 1 && d->values.size() == f->values.size())
+    m.distance.assign(d->values.begin(), d->values.end());
+  if (m.cavity_cells() == 0) throw InputError(file, "cell field 'cavity'", "has no cavity cell");
+  return m;
+}
+
+CavityMask box_cavity(const Vec3& lo, const Vec3& hi, Real spacing, int dimension) {
+  CavityMask m;
+  m.dimension = dimension;
+  m.spacing = spacing;
+  m.origin = lo;
+  for (int a = 0; a < 3; ++a) m.cells[a] = std::max(1, int(std::lround((hi[a] - lo[a]) / spacing)));
+  if (dimension == 2) {
+    m.cells[2] = 1;
+    m.origin.z() = -0.5 * spacing;
+  }
+  m.inside.assign(size_t(m.n_cells()), 1);
+  return m;
+}
+
+std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x, std::span<const Real> volume, Real h) {
+  std::vector<float> colour(size_t(mask.n_cells()), 0.0f);
+  const int d = mask.dimension;
+  const size_t np = x.size();
+  if (np == 0) return colour;
+  // Cell list over the points, bins of size 2h (the kernel support).
+  const Real bin = 2.0 * h;
+  Vec3 lo = x[0], hi = lo;
+  for (const Vec3& p : x) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::array<Index, 3> nb = {1, 1, 1};
+  for (int a = 0; a < d; ++a) nb[a] = std::max<Index>(1, Index(std::floor((hi[a] - lo[a]) / bin)) + 1);
+  auto bin_of = [&](const Vec3& p, int a) { return Index(std::floor((p[a] - lo[a]) / bin)); };
+  const Index nbins = nb[0] * nb[1] * nb[2];
+  std::vector<Index> start(size_t(nbins + 1), 0);
+  std::vector<Index> bin_index(np);
+  for (size_t n = 0; n < np; ++n) {
+    Index b = 0;
+    for (int a = d - 1; a >= 0; --a) b = b * nb[a] + std::clamp<Index>(bin_of(x[n], a), 0, nb[a] - 1);
+    bin_index[n] = b;
+    ++start[size_t(b + 1)];
+  }
+  for (Index b = 0; b < nbins; ++b) start[size_t(b + 1)] += start[size_t(b)];
+  std::vector<size_t> sorted(np);
+  {
+    std::vector<Index> fillp(start.begin(), start.end() - 1);
+    for (size_t n = 0; n < np; ++n) sorted[size_t(fillp[size_t(bin_index[n])]++)] = n;
+  }
+  const Real support2 = bin * bin;
+  const CubicSpline kernel(h, d);
+  const Index ncell = mask.n_cells();
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (Index c = 0; c < ncell; ++c) {
+    if (!mask.inside[size_t(c)]) continue;
+    const Vec3 xc = mask.centre(c);
+    std::array<Index, 3> b0 = {0, 0, 0}, b1 = {0, 0, 0};
+    bool outside = false;
+    for (int a = 0; a < d; ++a) {
+      b0[a] = std::max<Index>(0, Index(std::floor((xc[a] - bin - lo[a]) / bin)));
+      b1[a] = std::min<Index>(nb[a] - 1, Index(std::floor((xc[a] + bin - lo[a]) / bin)));
+      if (b0[a] > b1[a]) outside = true;
+    }
+    if (outside) continue;
+    double sum = 0.0;
+    for (Index bz = b0[2]; bz <= b1[2]; ++bz)
+      for (Index by = b0[1]; by <= b1[1]; ++by)
+        for (Index bx = b0[0]; bx <= b1[0]; ++bx) {
+          const Index b = (bz * nb[1] + by) * nb[0] + bx;
+          for (Index s = start[size_t(b)]; s < start[size_t(b + 1)]; ++s) {
+            const size_t j = sorted[size_t(s)];
+            Vec3 r = xc - x[j];
+            if (d == 2) r.z() = 0.0;
+            const Real r2 = r.squaredNorm();
+            if (r2 >= support2) continue;
+            sum += volume[j] * kernel.w(std::sqrt(r2));
+          }
+        }
+    colour[size_t(c)] = float(sum);
+  }
+  return colour;
+}
+
+std::vector<float> reference_colour(const CavityMask& mask, Real h) {
+  const Index n = mask.n_cells();
+  std::vector<float> ref(static_cast<size_t>(n), 0.0f);
+  const int d = mask.dimension;
+  const int reach = int(std::ceil(2.0 * h / mask.spacing));
+  const Real far = 2.0 * h + mask.spacing;
+  const Real vol = mask.cell_volume();
+  const bool have_distance = Index(mask.distance.size()) == n;
+  const CubicSpline kernel(h, d);
+  // Kernel weights of the cell offsets inside the support, computed once.
+  struct Offset {
+    int di, dj, dk;
+    double w;
+  };
+  std::vector<Offset> stencil;
+  const int kr = d == 3 ? reach : 0;
+  for (int dk = -kr; dk <= kr; ++dk)
+    for (int dj = -reach; dj <= reach; ++dj)
+      for (int di = -reach; di <= reach; ++di) {
+        const double w = vol * kernel.w(mask.spacing * std::sqrt(Real(di * di + dj * dj + dk * dk)));
+        if (w > 0) stencil.push_back({di, dj, dk, w});
+      }
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index c = 0; c < n; ++c) {
+    if (!mask.inside[size_t(c)]) continue;
+    if (have_distance && mask.distance[size_t(c)] > far) {
+      ref[size_t(c)] = 1.0f;
+      continue;
+    }
+    auto [i, j, k] = mask.ijk(c);
+    double sum = 0;
+    for (const auto& st : stencil) {
+      const int a = i + st.di, b = j + st.dj, e = k + st.dk;
+      if (a < 0 || b < 0 || e < 0 || a >= mask.cells[0] || b >= mask.cells[1] || e >= mask.cells[2]) continue;
+      if (mask.inside[size_t(mask.index(a, b, e))]) sum += st.w;
+    }
+    ref[size_t(c)] = float(sum);
+  }
+  return ref;
+}
+
+std::vector<std::uint8_t> wet_cells(const CavityMask& mask, const std::vector<float>& colour, Real threshold,
+                                    const std::vector<float>* reference) {
+  std::vector<std::uint8_t> wet(colour.size(), 0);
+  for (size_t c = 0; c < colour.size(); ++c) {
+    if (!mask.inside[c]) continue;
+    Real v = colour[c];
+    // Only ever raise the colour near walls (reference < 1); the bulk keeps the plain criterion.
+    if (reference && (*reference)[c] > 0.05f && (*reference)[c] < 1.0f) v /= (*reference)[c];
+    wet[c] = v > threshold ? 1 : 0;
+  }
+  return wet;
+}
+
+}  // namespace ladle

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/voids/regions.hpp"
+
+#include <algorithm>
+
+namespace ladle {
+
+bool near_box(const Vec3& x, const Box& box, Real tol, int dimension) {
+  for (int a = 0; a < dimension; ++a)
+    if (x[a] + tol < box.min[a] || x[a] - tol > box.max[a]) return false;
+  return true;
+}
+
+std::vector<int> label_components(const CavityMask& mask, const std::vector<std::uint8_t>& select, int* count) {
+  const Index n = mask.n_cells();
+  std::vector<int> label(size_t(n), -1);
+  struct Cell {
+    int i, j, k;
+  };
+  std::vector<Cell> stack;
+  int next = 0;
+  const int nx = mask.cells[0], ny = mask.cells[1], nz = mask.cells[2];
+  for (int k0 = 0; k0 < nz; ++k0)
+    for (int j0 = 0; j0 < ny; ++j0)
+      for (int i0 = 0; i0 < nx; ++i0) {
+        const Index seed = mask.index(i0, j0, k0);
+        if (!select[size_t(seed)] || label[size_t(seed)] >= 0) continue;
+        const int id = next++;
+        label[size_t(seed)] = id;
+        stack.push_back({i0, j0, k0});
+        while (!stack.empty()) {
+          const auto [i, j, k] = stack.back();
+          stack.pop_back();
+          auto visit = [&](int a, int b, int e) {
+            if (a < 0 || b < 0 || e < 0 || a >= nx || b >= ny || e >= nz) return;
+            const Index m = mask.index(a, b, e);
+            if (select[size_t(m)] && label[size_t(m)] < 0) {
+              label[size_t(m)] = id;
+              stack.push_back({a, b, e});
+            }
+          };
+          visit(i - 1, j, k), visit(i + 1, j, k), visit(i, j - 1, k), visit(i, j + 1, k);
+          if (nz > 1) visit(i, j, k - 1), visit(i, j, k + 1);
+        }
+      }
+  if (count) *count = next;
+  return label;
+}
+
+std::vector<Region> measure_regions(const CavityMask& mask, const std::vector<int>& label, int count) {
+  std::vector<Region> r(static_cast<size_t>(count));
+  const Real half = 0.5 * mask.spacing;
+  for (auto& g : r) {
+    g.bbox_min = Vec3::Constant(1e300);
+    g.bbox_max = Vec3::Constant(-1e300);
+  }
+  for (Index c = 0; c < mask.n_cells(); ++c) {
+    const int l = label[size_t(c)];
+    if (l < 0) continue;
+    Region& g = r[size_t(l)];
+    const Vec3 x = mask.centre(c);
+    ++g.cells;
+    g.centroid += x;
+    g.bbox_min = g.bbox_min.cwiseMin(x - Vec3::Constant(half));
+    g.bbox_max = g.bbox_max.cwiseMax(x + Vec3::Constant(half));
+  }
+  for (auto& g : r) {
+    if (g.cells > 0) g.centroid /= Real(g.cells);
+    g.volume = Real(g.cells) * mask.cell_volume();
+    if (mask.dimension == 2) g.bbox_min.z() = g.bbox_max.z() = 0.0;
+  }
+  return r;
+}
+
+std::vector<std::uint8_t> dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& wet) {
+  std::vector<std::uint8_t> dry(wet.size());
+  for (size_t c = 0; c < wet.size(); ++c) dry[c] = mask.inside[c] && !wet[c];
+  return dry;
+}
+
+namespace {
+
+/// Along each axis in turn: out = 1 where the window of +-radius cells holds `need` set cells
+/// or more (need = 2 radius + 1: erosion; 1: dilation). Cells past the grid's edge are unset.
+std::vector<std::uint8_t> box_filter(const CavityMask& m, std::vector<std::uint8_t> mark, int radius, bool erode) {
+  std::vector<std::uint8_t> out(mark.size());
+  const int nx = m.cells[0], ny = m.cells[1], nz = m.cells[2];
+  const int need = erode ? 2 * radius + 1 : 1;
+  for (int a = 0; a < m.dimension; ++a) {
+    const int len = m.cells[a];
+    const Index stride = a == 0 ? 1 : a == 1 ? Index(nx) : Index(nx) * ny;
+    // The lines along a start at the cells whose coordinate a is 0.
+    const int n1 = a == 0 ? ny : nx, n2 = a == 2 ? ny : nz;
+    for (int q = 0; q < n2; ++q)
+      for (int p = 0; p < n1; ++p) {
+        const Index c = a == 0 ? m.index(0, p, q) : a == 1 ? m.index(p, 0, q) : m.index(p, q, 0);
+        int count = 0;
+        for (int t = 0; t < std::min(radius, len); ++t) count += mark[size_t(c + t * stride)];
+        for (int t = 0; t < len; ++t) {
+          if (t + radius < len) count += mark[size_t(c + (t + radius) * stride)];
+          if (t - radius - 1 >= 0) count -= mark[size_t(c + (t - radius - 1) * stride)];
+          out[size_t(c + t * stride)] = count >= need;
+        }
+      }
+    mark.swap(out);
+  }
+  return mark;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> dilate_cells(const CavityMask& mask, const std::vector<std::uint8_t>& mark, int radius) {
+  return radius <= 0 ? mark : box_filter(mask, mark, radius, false);
+}
+
+std::vector<std::uint8_t> open_dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius) {
+  if (radius <= 0) return dry;
+  std::vector<std::uint8_t> opened = box_filter(mask, box_filter(mask, dry, radius, true), radius, false);
+  for (size_t c = 0; c < opened.size(); ++c) opened[c] = opened[c] && dry[c];
+  return opened;
+}
+
+}  // namespace ladle

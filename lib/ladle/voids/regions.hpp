@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Connected regions of cavity cells (face neighbours) and their size, centroid and bounding
+/// box; vent boxes in run coordinates. ladle-post's pores and fill-time regions and the solver's
+/// bubbles are these regions.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "ladle/core/case_types.hpp"
+#include "ladle/voids/cavity_grid.hpp"
+
+namespace ladle {
+
+/// Whether cell centre `x` lies within `tol` of `box` (along the axes of `dimension`).
+bool near_box(const Vec3& x, const Box& box, Real tol, int dimension);
+
+/// One connected region of cells.
+struct Region {
+  Index cells = 0;
+  Real volume = 0;                          ///< m3 (2D: m2)
+  Vec3 centroid = Vec3::Zero();             ///< m
+  Vec3 bbox_min = Vec3::Zero(), bbox_max = Vec3::Zero();  ///< m, cell faces
+};
+
+/// Face-connected components of the cells where `select` is non-zero. Returns the label per cell
+/// (-1 where not selected) and sets `count`.
+std::vector<int> label_components(const CavityMask& mask, const std::vector<std::uint8_t>& select, int* count);
+
+/// Size, centroid and bounding box of each labelled region.
+std::vector<Region> measure_regions(const CavityMask& mask, const std::vector<int>& label, int count);
+
+/// Dry cavity cells: cavity and not wet.
+std::vector<std::uint8_t> dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& wet);
+
+/// The morphological opening of `dry` by a box of `radius` cells (erosion, then dilation, kept
+/// within `dry`; mold cells count as not dry): necks and films of dry cells narrower than
+/// 2 radius + 1 cells go. The colour function reads a liquid film of one or two particles as a
+/// broken one, so the dry cells seem to run through it; air does not get through it. The
+/// solver's bubbles are the regions of the opened cells (radius = dx in cells: films and necks
+/// thinner than about 2 dx do not join regions); ladle-post's pores are not opened yet.
+std::vector<std::uint8_t> open_dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius);
+/// The cells within `radius` cells (a box) of a marked cell.
+std::vector<std::uint8_t> dilate_cells(const CavityMask& mask, const std::vector<std::uint8_t>& mark, int radius);
+/// open_dry_cells' radius for particle spacing dx on a grid of `spacing`: one dx.
+inline int film_cells(Real dx, Real spacing) { return int(std::lround(dx / spacing)); }
+
+}  // namespace ladle

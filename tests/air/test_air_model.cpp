@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: MIT
+// The air model (air/air_model.hpp) against Boyle's law and p A:
+//  - a flat water surface under a bubble at +10 kPa: the push on the water sums to p A
+//    (Eq. (A3)), away from the bubble; a bubble at p_atm pushes nothing; one below pulls;
+//  - a closed box filled from below through a gate, no vent, kappa = 1.4 and 1, up to a gauge of
+//    20 kPa: the air keeps its mass, its volume stays within 2 % of ladle-post's dry volume of
+//    the cavity (an independent measure), and p = p_atm (V0 / V)^kappa;
+//  - air in a closed tank of still water stays near p_atm (below the water's head) and whole.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "ladle/geometry/mesher.hpp"
+#include "ladle/integrate/simulation.hpp"
+#include "support/box_case.hpp"
+
+using namespace ladle;
+namespace fs = std::filesystem;
+
+namespace {
+
+SolverSettings tank_settings(double dx, double c) {
+  SolverSettings s;
+  s.dimension = 2;
+  s.dx = dx;
+  s.h = 1.3 * dx;
+  s.lj_r0 = 0.25 * dx;
+  s.sound_speed = c;
+  return s;
+}
+
+/// Sets bubble `b`'s air so that it is at `pressure` (Pa, absolute) at its current volume.
+void set_pressure(AirModel& air, size_t b, double pressure) {
+  Bubble& bub = air.tracker().bubbles()[b];
+  const double p_atm = air.settings().atmospheric_pressure;
+  bub.air_mass = air.tracker().atmospheric_density() * bub.volume * std::pow(pressure / p_atm, 1.0 / air.settings().kappa);
+}
+
+/// The bubble's push on the fluid, sum_i m_i a_i of Eq. (A3) alone.
+Vec3 push_on_fluid(Simulation& sim) {
+  FluidParticles& f = sim.fluid();
+  std::vector<Vec3> a(f.size(), Vec3::Zero());
+  sim.air()->push_fluid(f.x.data(), f.m.data(), f.rho.data(), a.data(), f.size());
+  Vec3 total = Vec3::Zero();
+  for (size_t i = 0; i < f.size(); ++i) total += f.m[i] * a[i];
+  return total;
+}
+
+}  // namespace
+
+TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesArea) {
+  const double dx = 0.002, width = 0.1;
+  auto box = test::tank_2d(dx, Vec3(width, 0.1, 0), Vec3(0, 0, 0), Vec3(width, 0.05, 0));
+  SolverSettings s = tank_settings(dx, 40);
+  s.gravity = Vec3::Zero();
+  box.support = 2 * s.h;
+  const PointCloud mesh = test::make_box_particles(box);
+  const ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  sim.step();  // detects the air above the water: one bubble, closed at p_atm
+  ASSERT_NE(sim.air(), nullptr);
+  ASSERT_EQ(sim.air()->bubbles().size(), 1u);
+  const double p_atm = sim.air()->settings().atmospheric_pressure;
+  EXPECT_NEAR(sim.air()->bubbles()[0].pressure, p_atm, 1.0);
+  // The grid of cavity.vti is not aligned with the box here: its air is 0.1 x (0.05 - 0.0004) m2.
+  EXPECT_NEAR(sim.air()->bubbles()[0].volume, width * 0.05, 0.02 * width * 0.05);
+
+  set_pressure(*sim.air(), 0, p_atm);
+  EXPECT_LT(push_on_fluid(sim).norm(), 1e-9) << "a bubble at p_atm pushes nothing";
+  const double gauge = 1e4;
+  set_pressure(*sim.air(), 0, p_atm + gauge);
+  const Vec3 push = push_on_fluid(sim);
+  EXPECT_NEAR(sim.air()->bubbles()[0].pressure, p_atm + gauge, 1e-6 * gauge);
+  std::printf("push %.6g N/m against p A = %.6g N/m (%+.3f %%), sideways %.3g\n", -push.y(), gauge * width,
+              100 * (-push.y() / (gauge * width) - 1), push.x());
+  EXPECT_LT(push.y(), 0) << "a compressed bubble pushes the water away (down)";
+  EXPECT_NEAR(-push.y(), gauge * width, 0.02 * gauge * width);
+  // Sideways: the cavity grid of make_box_cavity is not centred on the box (0.6 mm off).
+  EXPECT_LT(std::abs(push.x()), 1e-2 * gauge * width);
+  // The water's acceleration: p A / m (per unit depth).
+  double mass = 0;
+  for (double m : sim.fluid().m) mass += m;
+  EXPECT_NEAR(-push.y() / mass, gauge * width / mass, 0.02 * gauge * width / mass);
+  set_pressure(*sim.air(), 0, p_atm - gauge);
+  EXPECT_GT(push_on_fluid(sim).y(), 0) << "a bubble below p_atm pulls the water in";
+}
+
+TEST(AirModel, AirAboveStillWaterInAClosedTankStaysAtAtmosphericPressure) {
+  const double dx = 0.004;
+  auto box = test::tank_2d(dx, Vec3(0.1, 0.12, 0), Vec3(0, 0, 0), Vec3(0.1, 0.1, 0));
+  SolverSettings s = tank_settings(dx, 10);
+  s.alpha = 0.05;
+  box.support = 2 * s.h;
+  const PointCloud mesh = test::make_box_particles(box);
+  const ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  double worst = 0;
+  while (sim.time() < 1.0) {
+    sim.step();
+    ASSERT_EQ(sim.air()->bubbles().size(), 1u) << "at t = " << sim.time();
+    worst = std::max(worst, std::abs(sim.air()->bubbles()[0].pressure - 101325.0));
+  }
+  // The tank settles from its lattice start; the volume of the thin air layer (5 dx) reads
+  // within 0.4 %, which is 0.6 kPa here: less than the water's own hydrostatic head.
+  std::printf("largest gauge pressure %.1f Pa (rho g H = %.1f Pa)\n", worst, 1000 * 9.81 * 0.1);
+  EXPECT_LT(worst, 1000 * 9.81 * 0.1);
+}
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("ladle_test_air_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// A closed box [0, w] x [0, h] x [0, t] mm as ASCII STL, normals outward.
+void write_box_stl(const fs::path& file, double w, double h, double t) {
+  std::ofstream o(file);
+  o << "solid box\n";
+  const double v[8][3] = {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}, {0, 0, t}, {w, 0, t}, {w, h, t}, {0, h, t}};
+  const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+  for (const auto& f : faces)
+    for (int tri = 0; tri < 2; ++tri) {
+      const int a = f[0], b = f[1 + tri], c = f[2 + tri];
+      o << "facet normal 0 0 0\nouter loop\n";
+      for (int k : {a, b, c}) o << "vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+      o << "endloop\nendfacet\n";
+    }
+  o << "endsolid box\n";
+}
+
+struct ClosedBoxFill {
+  double worst_error = 0;        ///< |p - p_Boyle| / p_Boyle up to a gauge of 20 kPa
+  double worst_gauge_error = 0;  ///< |p - p_Boyle| / (p_Boyle - p_atm) at gauges of 5 .. 20 kPa
+  double worst_volume_error = 0; ///< |V - V_dry| / V_dry against ladle-post's dry volume
+  double reached_gauge = 0;
+  double air_mass_change = 0;    ///< relative, over the run
+  double level_shortfall = 0;    ///< the liquid's sum m / rho over the width less its level, m
+  double dx = 0;
+};
+
+/// ladle-post's dry volume of the cavity (voids/cavity_grid.hpp: the wall-corrected colour of
+/// the fluid and the inlet layers; dry fraction 1 - C summed over the cavity cells), independent
+/// of the air model's volume, which follows the particles between detections.
+double dry_volume(const Simulation& sim, double h) {
+  const CavityMask& mask = sim.air()->mask();
+  std::vector<Vec3> x(sim.fluid().x);
+  std::vector<Real> v;
+  for (size_t i = 0; i < sim.fluid().size(); ++i) v.push_back(sim.fluid().m[i] / sim.fluid().rho[i]);
+  for (const Vec3& p : sim.inlet().x) {
+    x.push_back(p);
+    v.push_back(std::pow(sim.settings().dx, 2));
+  }
+  const auto colour = colour_field(mask, x, v, h);
+  const auto ref = reference_colour(mask, h);
+  double dry = 0;
+  for (Index k = 0; k < mask.n_cells(); ++k) {
+    if (!mask.inside[size_t(k)]) continue;
+    double c = colour[size_t(k)];
+    if (ref[size_t(k)] > 0.05 && ref[size_t(k)] < 1) c /= ref[size_t(k)];
+    dry += mask.cell_volume() * (1 - std::min(1.0, c));
+  }
+  return dry;
+}
+
+/// A 2D box 40 x 60 mm filled through a gate as wide as its floor (0.5 m/s after a 5 ms ramp),
+/// no vent: the level rises flat, and no air is trapped below it.
+ClosedBoxFill fill_closed_box(double kappa) {
+  const fs::path dir = temp_dir("closed_box_" + std::to_string(int(kappa * 10)));
+  write_box_stl(dir / "box.stl", 40, 60, 10);
+  const std::string text = R"(
+[case]
+dimension = 2
+output = "out"
+[mold]
+file = "box.stl"
+units = "mm"
+slice_normal = "z"
+slice_offset = 5
+[particles]
+dx = 1
+[fluid]
+sound_speed = 40
+gravity = [0, -9.81, 0]
+[solver]
+end_time = 0.1
+[air]
+kappa = )" + std::to_string(kappa) + R"(
+[[gate]]
+centre = [20, 0, 5]
+normal = [0, 1, 0]
+width = 40
+length = 10
+schedule = [[0, 0], [0.005, 0.5], [1, 0.5]]
+)";
+  const CaseConfig c = parse_case(text, (dir / "case.toml").string(), dir);
+  MeshResult mesh = build_mesh(c);
+  Simulation sim(SolverSettings::from_case(c), mesh.particles, &mesh.cavity);
+  ClosedBoxFill r;
+  r.dx = c.dx;
+  const double p_atm = c.air.atmospheric_pressure, width = 0.040;
+  double v0 = 0, m0 = 0;
+  while (sim.time() < 0.1) {
+    sim.step();
+    const auto& bubbles = sim.air()->bubbles();
+    EXPECT_EQ(bubbles.size(), 1u) << "t = " << sim.time();
+    if (bubbles.size() != 1) break;
+    if (v0 == 0) v0 = bubbles[0].volume, m0 = bubbles[0].air_mass;  // closed at t = 0, at p_atm
+    if (sim.step_count() % 100 != 0) continue;
+    // Boyle: the air closed at p_atm in V0 and has kept its mass.
+    const double v = bubbles[0].volume, p = bubbles[0].pressure, boyle = p_atm * std::pow(v0 / v, kappa);
+    const double dry = dry_volume(sim, c.h());
+    r.reached_gauge = p - p_atm;
+    r.air_mass_change = std::max(r.air_mass_change, std::abs(bubbles[0].air_mass / m0 - 1));
+    r.worst_error = std::max(r.worst_error, std::abs(p - boyle) / boyle);
+    if (boyle - p_atm > 5e3) r.worst_gauge_error = std::max(r.worst_gauge_error, std::abs(p - boyle) / (boyle - p_atm));
+    r.worst_volume_error = std::max(r.worst_volume_error, std::abs(v - dry) / dry);
+    if (std::getenv("LADLE_TEST_VERBOSE"))
+      std::printf("t %.5f p %.1f V %.6g dry %.6g\n", sim.time(), p, v, dry);
+    if (p - p_atm >= 2e4) {
+      // The level: the mean height of the top particle of each column plus dx/2, against the
+      // liquid's volume sum m / rho over the width.
+      const auto& f = sim.fluid();
+      std::vector<double> column_top(40, 0.0);
+      double liquid = 0;
+      for (size_t i = 0; i < f.size(); ++i) {
+        const int col = std::clamp(int(f.x[i].x() / 1e-3), 0, 39);
+        column_top[size_t(col)] = std::max(column_top[size_t(col)], f.x[i].y());
+        liquid += f.m[i] / f.rho[i];
+      }
+      double top = 0;
+      for (double y : column_top) top += y / 40;
+      r.level_shortfall = liquid / width - (top + 0.5 * r.dx);
+      break;
+    }
+  }
+  fs::remove_all(dir);
+  return r;
+}
+
+void report(const char* name, const ClosedBoxFill& r) {
+  std::printf("%s: V against ladle-post's dry volume within %.2f %%; p against p_atm (V0/V)^kappa within %.2g %% "
+              "(%.2g %% of the gauge) up to %.1f kPa; air mass kept to %.1e; level %.2f mm below the liquid's "
+              "sum m / rho\n",
+              name, 100 * r.worst_volume_error, 100 * r.worst_error, 100 * r.worst_gauge_error, r.reached_gauge / 1e3,
+              r.air_mass_change, r.level_shortfall * 1e3);
+}
+
+}  // namespace
+
+TEST(AirModel, ClosedBoxFilledFromBelowFollowsBoyleAdiabatic) {
+  const ClosedBoxFill r = fill_closed_box(1.4);
+  report("kappa 1.4", r);
+  EXPECT_GE(r.reached_gauge, 2e4);
+  EXPECT_LT(r.worst_volume_error, 0.02);
+  EXPECT_LT(r.worst_gauge_error, 0.02);
+  EXPECT_LT(r.air_mass_change, 1e-12);
+}
+
+TEST(AirModel, ClosedBoxFilledFromBelowFollowsBoyleIsothermal) {
+  const ClosedBoxFill r = fill_closed_box(1.0);
+  report("kappa 1", r);
+  EXPECT_GE(r.reached_gauge, 2e4);
+  EXPECT_LT(r.worst_volume_error, 0.02);
+  EXPECT_LT(r.worst_gauge_error, 0.02);
+  EXPECT_LT(r.air_mass_change, 1e-12);
+}
