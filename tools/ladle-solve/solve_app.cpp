@@ -125,6 +125,7 @@ class SolveRun {
 
  private:
   void warn_sound_speed() const;
+  void warn_vents_outside_mold() const;
   void remove_stale_temporaries() const;
   void resume_from_checkpoint();
   void start_fresh();
@@ -193,6 +194,24 @@ void SolveRun::warn_sound_speed() const {
                  "ladle-solve: warning: sound speed %.3g m/s is below ten times the expected top speed %.3g m/s "
                  "(gate velocity, free fall over the mold height): density errors may exceed 1 %%\n",
                  config_.sound_speed, expected);
+}
+
+// A [[vent]] box that misses the cavity grid vents nothing: the air it was meant for is trapped.
+void SolveRun::warn_vents_outside_mold() const {
+  if (!cavity_ || options_.quiet) return;
+  const int d = config_.dimension;
+  const auto boxes = config_.run_vent_boxes();
+  for (size_t v = 0; v < boxes.size(); ++v) {
+    bool overlaps = true;
+    for (int a = 0; a < d; ++a) {
+      const double lo = cavity_->origin[a], hi = lo + cavity_->spacing * cavity_->cells[size_t(a)];
+      overlaps = overlaps && boxes[v].max[a] >= lo && boxes[v].min[a] <= hi;
+    }
+    if (!overlaps)
+      std::fprintf(stderr,
+                   "ladle-solve: warning: %s: vent '%s' lies outside the mold's bounding box: it vents no air\n",
+                   config_.case_file.c_str(), config_.vents[v].name.c_str());
+  }
 }
 
 // Temporaries of a run that was killed while writing (the atomic writes' <name>.tmp.<pid>).
@@ -364,6 +383,7 @@ void SolveRun::show_progress() {
 
 RunResult SolveRun::run() {
   warn_sound_speed();
+  warn_vents_outside_mold();
   remove_stale_temporaries();
   if (options_.resume) resume_from_checkpoint(); else start_fresh();
   log_ << state_.log;

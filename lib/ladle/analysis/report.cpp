@@ -231,17 +231,25 @@ std::string pore_history_text(const TrackedPore& p) {
   return hist;
 }
 
+/// The gauge pressure of the solver's bubble in the pore's last sample (air/air_model.hpp).
+std::string air_pressure_text(const RunAnalysis& r, const TrackedPore& p) {
+  const SolverBubble* air = bubble_of_pore(r.bubbles, p.last().time, p.last().region);
+  return air ? f("%.3g", (air->pressure - r.atmospheric_pressure) / 1e3) : std::string("&ndash;");
+}
+
 void write_pore_table(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   o << "<h2>Pores</h2>\n<table id=\"table-pores\"><tr><th>id</th><th class=\"l\">status</th><th>born (s)</th>"
        "<th>ended (s)</th><th class=\"l\">history</th><th>max volume ("
-    << vu.name << ")</th><th>last volume (" << vu.name << ")</th><th>eq. diameter (mm)</th><th>centroid (mm)</th></tr>\n";
+    << vu.name << ")</th><th>last volume (" << vu.name << ")</th><th>eq. diameter (mm)</th><th>centroid (mm)</th>"
+       "<th>air, last (kPa gauge)</th></tr>\n";
   for (const auto& p : r.tracker.pores()) {
     const std::string status = p.open ? "<span class=\"warn\">trapped</span>" : html_escape(p.closure);
     o << "<tr><td>" << p.id << "</td><td class=\"l\">" << status << "</td><td>" << f("%.4g", p.birth_time) << "</td><td>"
       << (p.end_time >= 0 ? f("%.4g", p.end_time) : std::string("&ndash;")) << "</td><td class=\"l\">"
       << pore_history_text(p) << "</td><td>" << f("%.4g", p.max_volume * vu.scale) << "</td><td>"
       << f("%.4g", p.last().region.volume * vu.scale) << "</td><td>" << f("%.3g", p.last().equivalent_diameter * 1e3)
-      << "</td><td>" << centroid_mm(p.last().region.centroid, r.dimension) << "</td></tr>\n";
+      << "</td><td>" << centroid_mm(p.last().region.centroid, r.dimension) << "</td><td>" << air_pressure_text(r, p)
+      << "</td></tr>\n";
   }
   o << "</table>\n";
   if (r.tracker.pores().empty()) o << "<p>No entrapped air pore at any snapshot.</p>\n";

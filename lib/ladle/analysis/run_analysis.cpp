@@ -122,6 +122,7 @@ RunAnalyzer::RunAnalyzer(const CaseConfig& config, CavityMask mask, PostOptions 
   r.h = config.h();
   r.rho0 = config.density;
   r.critical_gate_velocity = config.critical_gate_velocity;
+  r.atmospheric_pressure = config.air.atmospheric_pressure;
   r.vents = int(config.vents.size());
   r.fill_threshold = s_->options.fill_threshold >= 0 ? s_->options.fill_threshold : 0.98 * config.stop_fill_fraction;
   r.late_fraction = s_->options.late_fraction;
@@ -302,7 +303,9 @@ RunAnalysis analyze_case(const CaseConfig& config, const PostOptions& options) {
     if (options.progress) progress.update(double(done), std::to_string(done) + "/" + std::to_string(entries.size()) + " snapshots");
   }
   if (options.progress) progress.finish(std::to_string(done) + " snapshots");
-  return analyzer.finish();
+  RunAnalysis result = analyzer.finish();
+  result.bubbles = read_bubbles_csv(config.run_dir() / "bubbles.csv");
+  return result;
 }
 
 std::string fill_csv(const RunAnalysis& r) {
@@ -341,16 +344,21 @@ std::string pores_csv(const RunAnalysis& r) {
   o << "# ladle_format_version " << kFormatVersion << ", case " << r.case_name << ", dimension " << r.dimension << "\n";
   o << "pore_id,time_s,volume_" << u
     << ",equivalent_diameter_m,centroid_x_m,centroid_y_m,centroid_z_m,bbox_min_x_m,bbox_min_y_m,bbox_min_z_m,"
-       "bbox_max_x_m,bbox_max_y_m,bbox_max_z_m,cells\n";
+       "bbox_max_x_m,bbox_max_y_m,bbox_max_z_m,cells,pressure_Pa,air_mass_kg,bubble_id\n";
   for (const auto& p : r.tracker.pores())
     for (const auto& s : p.history) {
       const Region& g = s.region;
       char b[640];
-      std::snprintf(b, sizeof b, "%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%lld\n", p.id, s.time,
+      std::snprintf(b, sizeof b, "%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%lld", p.id, s.time,
                     g.volume, s.equivalent_diameter, g.centroid.x(), g.centroid.y(), g.centroid.z(), g.bbox_min.x(),
                     g.bbox_min.y(), g.bbox_min.z(), g.bbox_max.x(), g.bbox_max.y(), g.bbox_max.z(),
                     static_cast<long long>(g.cells));
       o << b;
+      // The solver's bubble in it (air/air_model.hpp); empty without one (vacuum, or no match).
+      if (const SolverBubble* air = bubble_of_pore(r.bubbles, s.time, g))
+        o << fmt(",%.9g", air->pressure) << fmt(",%.9g", air->air_mass) << ',' << air->id << '\n';
+      else
+        o << ",,\n";
     }
   return o.str();
 }

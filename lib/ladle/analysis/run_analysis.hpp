@@ -12,6 +12,7 @@
 
 #include "ladle/analysis/fill_time.hpp"
 #include "ladle/analysis/occupancy.hpp"
+#include "ladle/analysis/bubble_table.hpp"
 #include "ladle/analysis/pore_tracker.hpp"
 #include "ladle/analysis/pores.hpp"
 #include "ladle/io/case_config.hpp"
@@ -62,6 +63,7 @@ struct RunAnalysis {
   std::string case_name, case_file, mold_file, run_dir;
   int dimension = 3;
   Real dx = 0, h = 0, rho0 = 1000, critical_gate_velocity = 0.5;
+  Real atmospheric_pressure = 101325;  ///< Pa, [air] (bubble pressures are shown as gauge)
   int vents = 0;
   std::vector<std::string> gate_names;
   CavityMask mask;
@@ -73,6 +75,8 @@ struct RunAnalysis {
   std::vector<double> times;
   std::vector<FillRow> fill;
   std::vector<GateSeries> gates;
+  /// The solver's bubbles (run/bubbles.csv), to give each pore its air's pressure and mass.
+  std::vector<SolverBubble> bubbles;
   // Results.
   PoreTracker tracker{3};
   std::vector<double> fill_time;    ///< per cell, s (NaN never / mold)

@@ -336,6 +336,15 @@ add("case_schedule_decreasing", "ladle-mesh", 2,
 add("case_end_before_start", "ladle-post", 2,
     f"ladle-post: error: {P}: solver.end_time (line 18): must be later than start_time",
     "the run ends before it starts", replace=[("end_time = 0.01\n", "start_time = 0.5\nend_time = 0.25\n")])
+add("case_air_kappa_too_large", "ladle-solve", 2,
+    f"ladle-solve: error: {P}: air.kappa (line 28): must lie in [1, 1.67]",
+    "an air exponent past a monatomic gas's", append="\n[air]\nkappa = 2\n")
+add("case_air_period_zero", "ladle-mesh", 2,
+    f"ladle-mesh: error: {P}: air.period (line 28): must be at least 1 (steps between detections)",
+    "bubbles detected every 0 steps", append="\n[air]\nperiod = 0\n")
+add("case_negative_permeability", "ladle-solve", 2,
+    f"ladle-solve: error: {P}: mold.permeability (line 10): must not be negative",
+    "a mold wall that sucks air in", replace=[('units = "mm"\n', 'units = "mm"\npermeability = -1e-12\n')])
 add("case_tension_limit_word", "ladle-solve", 2,
     f'ladle-solve: error: {P}: solver.tension_limit (line 17): must be a number >= 0 or "none"',
     "a tension limit that is neither a number nor none",
