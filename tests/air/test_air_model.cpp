@@ -92,6 +92,29 @@ TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesArea) {
   EXPECT_GT(push_on_fluid(sim).y(), 0) << "a bubble below p_atm pulls the water in";
 }
 
+TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesAreaIn3D) {
+  test::BoxCase box;
+  box.dimension = 3;
+  box.dx = 0.005;
+  box.hi = Vec3(0.1, 0.1, 0.04);
+  box.fluid_hi = Vec3(0.1, 0.05, 0.04);
+  SolverSettings s = tank_settings(box.dx, 40);
+  s.dimension = 3;
+  s.gravity = Vec3::Zero();
+  box.support = 2 * s.h;
+  const PointCloud mesh = test::make_box_particles(box);
+  const ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  sim.step();
+  ASSERT_EQ(sim.air()->bubbles().size(), 1u);
+  const double p_atm = sim.air()->settings().atmospheric_pressure, gauge = 1e4, area = 0.1 * 0.04;
+  set_pressure(*sim.air(), 0, p_atm + gauge);
+  const Vec3 push = push_on_fluid(sim);
+  std::printf("3D: push %.6g N against p A = %.6g N (%+.3f %%)\n", -push.y(), gauge * area,
+              100 * (-push.y() / (gauge * area) - 1));
+  EXPECT_NEAR(-push.y(), gauge * area, 0.02 * gauge * area);
+}
+
 TEST(AirModel, AirAboveStillWaterInAClosedTankStaysAtAtmosphericPressure) {
   const double dx = 0.004;
   auto box = test::tank_2d(dx, Vec3(0.1, 0.12, 0), Vec3(0, 0, 0), Vec3(0.1, 0.1, 0));

@@ -110,6 +110,17 @@ TEST(Bubbles, SurfaceCellsThatTurnVentedOrSmallKeepTheirAirInTheBubble) {
   EXPECT_DOUBLE_EQ(t.bubbles()[0].air_mass, m);
 }
 
+TEST(Bubbles, AVoidOpeningInsideTheMetalHoldsNoAir) {
+  BubbleTracker t(kPatm, kRho, 1.4, kCell);
+  std::vector<BubbleEvent> ev;
+  t.update(regions("............vvvv"), 0.0, ev);
+  t.update(regions("..aaaaaa....vvvv"), 1.0, ev);  // dry cells where there was metal: vapour
+  EXPECT_TRUE(t.bubbles().empty());
+  t.update(regions("..........aaaaa."), 2.0, ev);  // air cut off from the vented air: a bubble
+  ASSERT_EQ(t.bubbles().size(), 1u);
+  EXPECT_NEAR(t.bubbles()[0].air_mass, kRho * 5 * kCell, 1e-18);
+}
+
 TEST(Bubbles, StateRoundTrips) {
   BubbleTracker t(kPatm, kRho, 1.4, kCell), u(kPatm, kRho, 1.4, kCell);
   std::vector<BubbleEvent> ev;

@@ -8,8 +8,8 @@ as one never stopped (issue 7).
 The case is the seed high-speed fill at dx = 2 mm to 0.08 s (inlet active throughout) with a
 checkpoint every 0.01 s of simulated time. A reference run goes to the end; a second run is
 killed (SIGKILL) at a random moment after its first checkpoint, resumed with --resume, killed
-again, resumed again to the end. Compared: every particles_*.vtp, particles.pvd, log.csv and
-leaks.csv. The seed is printed so that a failure can be repeated.
+again, resumed again to the end. Compared: every particles_*.vtp, particles.pvd, log.csv,
+leaks.csv and bubbles.csv (the run traps air beside the jet by 0.06 s). The seed is printed so that a failure can be repeated.
 """
 import filecmp
 import glob
@@ -103,7 +103,13 @@ def main():
             return 1
         ref_dir = os.path.join(work, "reference", "run")
         names = sorted(os.path.basename(f) for f in glob.glob(os.path.join(ref_dir, "particles_*.vtp")))
-        names += ["particles.pvd", "log.csv", "leaks.csv"]
+        names += ["particles.pvd", "log.csv", "leaks.csv", "bubbles.csv"]
+        # The run must hold air in a bubble, so that the bubbles' state is what is compared.
+        with open(os.path.join(ref_dir, "bubbles.csv")) as f:
+            bubble_rows = [l for l in f if l[:1].isdigit()]
+        if not bubble_rows:
+            print("check_resume: the reference run has no bubble: the air's state goes untested")
+            return 1
         problems = [n for n in names if not os.path.exists(os.path.join(run_dir, n))
                     or not filecmp.cmp(os.path.join(ref_dir, n), os.path.join(run_dir, n), shallow=False)]
         extra = sorted(set(os.path.basename(f) for f in glob.glob(os.path.join(run_dir, "particles_*.vtp"))) -

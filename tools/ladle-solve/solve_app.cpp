@@ -450,7 +450,7 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   const auto& pt = sim.phase_times();
   j["phase_seconds"] = {{"predict", pt.predict}, {"sort", pt.sort},         {"ghosts", pt.ghosts},
                         {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet},
-                        {"air", pt.air}};
+                        {"air_detect", pt.air_detect}, {"air", pt.air}};
   // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
   const double particle_steps = double(r.steps) * double(sim.fluid().size() + sim.ghosts().size());
   j["particle_steps_per_second_upper"] = r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0;

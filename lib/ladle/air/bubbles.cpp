@@ -78,8 +78,12 @@ void BubbleTracker::update(const DryRegions& regions, Real time, std::vector<Bub
   }
   std::vector<Bubble> next;
   std::vector<int> slot(nr, -1);
+  const bool first = tags_.size() != regions.label.size();  // the run's first detection: all air
   for (size_t r = 0; r < nr; ++r) {
     if (regions.kind[r] != DryKind::Bubble) continue;
+    // A region that opened inside the metal, from no air at all (the liquid's tension floor
+    // lets a void open for a moment), holds vapour, not air: it is no bubble.
+    if (parents[r].empty() && !first && ov.from_vented[r] == 0) continue;
     Bubble nu;
     nu.cells = regions.cells[r];
     nu.volume = Real(nu.cells) * cell_volume_;

@@ -9,7 +9,10 @@
 /// (kappa = 1.4) or one isotherm (kappa = 1), so its pressure follows from its density alone:
 ///   p = p_atm (m / (rho_atm V))^kappa,                                         (A1)
 /// which is p V^kappa = const for a fixed mass. Masses add when bubbles merge, where p V^kappa
-/// would not; a split divides the mass by the volume each part takes of the old bubble.
+/// would not; a split divides the mass by the volume each part takes of the old bubble. Air
+/// comes only from the atmosphere: a closed region that overlaps no old bubble and no vented
+/// air (a void opened inside the metal, at the liquid's tension floor) holds none and is not a
+/// bubble; at the run's first detection every closed region is air.
 #include <cstdint>
 #include <string>
 #include <vector>

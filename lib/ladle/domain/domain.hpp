@@ -42,7 +42,8 @@ struct StepDiagnostics {
 /// resumed run's run_summary.json counts the whole run). The layout is part of the state file.
 struct PhaseTimes {
   double predict = 0, sort = 0, ghosts = 0, rates = 0, integrate = 0, inlet = 0;
-  double air = 0;  ///< the air model: detections and the bubbles' force (air/air_model.hpp)
+  double air_detect = 0;  ///< the air model's detections (air/air_model.hpp)
+  double air = 0;         ///< the bubbles' volumes, pressures and push, every step
 };
 
 /// Particle ids that stay unique across ranks: rank r of n hands out r, r + n, r + 2n, ...

@@ -160,7 +160,7 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
   };
   PhaseTimes& times = dm.times;
   timed(times.sort, [&] { sort(dm); });
-  if (air_ && air_->due(dm.steps)) timed(times.air, [&] { detect_air(dm); });
+  if (air_ && air_->due(dm.steps)) timed(times.air_detect, [&] { detect_air(dm); });
   timed(times.predict, [&] { predict(dm); });
   ranks_.exchange_halo(dm);
   timed(times.ghosts, [&] { ghosts(dm); });
