@@ -280,20 +280,17 @@ void report(const char* name, const ClosedBoxFill& r) {
 
 }  // namespace
 
-TEST(AirModel, ClosedBoxFilledFromBelowFollowsBoyleAdiabatic) {
-  const ClosedBoxFill r = fill_closed_box(1.4);
-  report("kappa 1.4", r);
+class ClosedBoxTest : public ::testing::TestWithParam<double> {};
+
+TEST_P(ClosedBoxTest, FilledFromBelowTheAirFollowsBoyle) {
+  const double kappa = GetParam();
+  const ClosedBoxFill r = fill_closed_box(kappa);
+  report(kappa > 1 ? "kappa 1.4" : "kappa 1", r);
   EXPECT_GE(r.reached_gauge, 2e4);
   EXPECT_LT(r.worst_volume_error, 0.02);
   EXPECT_LT(r.worst_gauge_error, 0.02);
   EXPECT_LT(r.air_mass_change, 1e-12);
 }
 
-TEST(AirModel, ClosedBoxFilledFromBelowFollowsBoyleIsothermal) {
-  const ClosedBoxFill r = fill_closed_box(1.0);
-  report("kappa 1", r);
-  EXPECT_GE(r.reached_gauge, 2e4);
-  EXPECT_LT(r.worst_volume_error, 0.02);
-  EXPECT_LT(r.worst_gauge_error, 0.02);
-  EXPECT_LT(r.air_mass_change, 1e-12);
-}
+INSTANTIATE_TEST_SUITE_P(AirModel, ClosedBoxTest, ::testing::Values(1.4, 1.0),
+                         [](const auto& info) { return info.param > 1 ? "Adiabatic" : "Isothermal"; });
