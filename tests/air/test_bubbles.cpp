@@ -146,7 +146,7 @@ TEST(AirModel, PermeableWallLetsTheOverpressureOutAtDarcysRate) {
     const Vec3 x = mask.centre(c);
     mask.inside[size_t(c)] = x.x() > 0 && x.x() < 0.02 && x.y() > 0 && x.y() < 0.02;
   }
-  AirModel air(s, mask, 0.001, 0.0013, 1e6, -1);
+  AirModel air(s, mask, 0.001, 0.0013, 1e6);
   air.detect({}, {}, 0.0);
   air.push_fluid(nullptr, nullptr, nullptr, nullptr, 0);
   ASSERT_EQ(air.bubbles().size(), 1u);

@@ -96,7 +96,7 @@ TEST(Pores, VentBoxesProjectToTheSlice) {
   v.min = Vec3(0.0, 0.004, 0.0);
   v.max = Vec3(0.01, 0.006, 0.02);
   c.vents.push_back(v);
-  auto boxes = vent_boxes_in_run(c);
+  auto boxes = c.run_vent_boxes();
   ASSERT_EQ(boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(boxes[0].min.x(), 0.0);
   EXPECT_DOUBLE_EQ(boxes[0].max.x(), 0.01);

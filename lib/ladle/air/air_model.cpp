@@ -11,8 +11,7 @@
 
 namespace ladle {
 
-AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness,
-                   int periodic_axis)
+AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness)
     : settings_(settings), mask_(std::move(mask)), dx_(dx), h_(h), stiffness_(liquid_stiffness) {
   reference_ = reference_colour(mask_, h_);
   const Index n = mask_.n_cells();
@@ -20,10 +19,7 @@ AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h
   for (Index c = 0; c < n; ++c) {
     if (!mask_.inside[size_t(c)]) continue;
     auto [i, j, k] = mask_.ijk(c);
-    std::array<int, 3> ijk{i, j, k};
-    bool open = false;
-    for (int a = 0; a < mask_.dimension; ++a)
-      if (a != periodic_axis && (ijk[a] == 0 || ijk[a] == mask_.cells[a] - 1)) open = true;
+    bool open = mask_.on_border(i, j, k);
     // Within half a cell of a vent box, as ladle-post has it (a box drawn in the mold just
     // beyond the cavity wall still catches the air against that wall).
     for (const Box& b : settings_.vents) open = open || near_box(mask_.centre(c), b, mask_.spacing, mask_.dimension);
@@ -95,7 +91,7 @@ void AirModel::leak_through_walls(Real elapsed) {
                            (2.0 * AirSettings::kAirGasConstant * settings_.temperature);
   for (Bubble& b : tracker_.bubbles()) {
     const Real area = Real(b.wall_faces) * mask_.face_area();
-    const Real dm = conductance * area * (b.pressure * b.pressure - p_atm * p_atm) * elapsed;  // Eq. (A3)
+    const Real dm = conductance * area * (b.pressure * b.pressure - p_atm * p_atm) * elapsed;  // Eq. (A4)
     const Real at_atm = tracker_.atmospheric_density() * b.volume;
     // Explicit, and never past the atmosphere's state: the leak stops there.
     const Real m = dm > 0 ? std::max(b.air_mass - dm, std::min(b.air_mass, at_atm))
@@ -180,7 +176,8 @@ void AirModel::build_fields(const std::vector<float>* colour) {
     // B_b's weights: the band's dry fraction 1 - C/C_ref, and in the mold cells that of their
     // nearest cavity cell (the ghosts beside dry cells see no fluid; those beside wet ones do).
     source_weight_.assign(size_t(n), 0.0f);
-    // (Only the band's cells seed the spread: the mold cells beside other cavity cells keep 0.)
+    // (Every cavity cell seeds the spread, so that a mold cell takes its nearest one; those
+    // outside the band seed no weight.)
     std::vector<int> nearest(size_t(n), -1);
     for (Index c = 0; c < n; ++c)
       if (mask_.inside[size_t(c)]) nearest[size_t(c)] = in_band[size_t(c)] ? int(c) : -2;
@@ -235,7 +232,7 @@ void AirModel::build_fields(const std::vector<float>* colour) {
     if (b < 0) continue;
     if (!compute[size_t(c)]) {
       volume_field_[size_t(c)] = float(source_weight_[size_t(c)] * kernel_sum);
-      if (fresh_regions && in_band[size_t(c)]) wet_field_[size_t(c)] = float(vc / corrected(c) * kernel_sum / vc);
+      if (fresh_regions && in_band[size_t(c)]) wet_field_[size_t(c)] = float(kernel_sum / corrected(c));
       continue;
     }
     auto [i, j, k] = mask_.ijk(c);
@@ -378,12 +375,6 @@ std::optional<std::string> AirModel::limit_exceeded() const {
     return std::string(buf);
   }
   return std::nullopt;
-}
-
-Real AirModel::air_mass() const {
-  Real m = 0;
-  for (const Bubble& b : tracker_.bubbles()) m += b.air_mass;
-  return m;
 }
 
 void AirModel::write_state(StateWriter& out) const {

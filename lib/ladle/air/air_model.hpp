@@ -76,9 +76,9 @@ namespace ladle {
 class AirModel {
  public:
   /// `mask` is the cavity on its grid (cavity.vti); `dx`, `h` the particle spacing and the
-  /// smoothing length; `liquid_stiffness` the Tait B (Pa); `periodic_axis` (-1 none) is not an
-  /// open border.
-  AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness, int periodic_axis);
+  /// smoothing length; `liquid_stiffness` the Tait B (Pa). Not for periodic runs: the grid's
+  /// border is open, and the labels do not wrap.
+  AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness);
 
   const AirSettings& settings() const { return settings_; }
   /// Whether step `step` starts with a detection.
@@ -102,14 +102,9 @@ class AirModel {
   std::vector<BubbleEvent> take_events() { return std::exchange(events_, {}); }
   /// The one-line reason to stop when a bubble is compressed past the model's limit, else empty.
   std::optional<std::string> limit_exceeded() const;
-  Real last_detection_time() const { return last_time_; }
-  /// Total air in bubbles now, kg (2D: kg/m).
-  Real air_mass() const;
   /// Air let out through permeable walls so far.
   Real wall_leak_mass() const { return wall_leak_mass_; }
   const CavityMask& mask() const { return mask_; }
-  /// Per cell: the bubble whose fields the cell holds (an index into bubbles()), or -1.
-  const std::vector<int>& field_owner() const { return owner_; }
 
   void write_state(StateWriter& out) const;
   void read_state(StateReader& in);

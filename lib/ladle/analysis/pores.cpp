@@ -4,12 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "ladle/io/case_config.hpp"
-
 
 namespace ladle::analysis {
-
-std::vector<Box> vent_boxes_in_run(const CaseConfig& config) { return config.run_vent_boxes(); }
 
 const char* air_kind_name(AirKind k) {
   switch (k) {

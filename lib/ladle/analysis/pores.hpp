@@ -11,19 +11,12 @@
 #include "ladle/voids/regions.hpp"
 #include "ladle/core/types.hpp"
 
-namespace ladle {
-struct CaseConfig;
-}
-
 namespace ladle::analysis {
 
 using ladle::Box;
 using ladle::label_components;
 using ladle::measure_regions;
 using ladle::Region;
-
-/// The case's vent boxes in run coordinates (CaseConfig::run_vent_boxes).
-std::vector<Box> vent_boxes_in_run(const CaseConfig& config);
 
 enum class AirKind { Pore, Vented, BelowResolution };
 const char* air_kind_name(AirKind k);

@@ -128,7 +128,7 @@ RunAnalyzer::RunAnalyzer(const CaseConfig& config, CavityMask mask, PostOptions 
   r.late_fraction = s_->options.late_fraction;
   r.tracker = PoreTracker(config.dimension);
   r.mask.dimension = config.dimension;
-  s_->vents = vent_boxes_in_run(config);
+  s_->vents = config.run_vent_boxes();
   s_->gates = gate_patches_in_run(config);
   for (const auto& g : s_->gates) {
     r.gate_names.push_back(g.name);

@@ -230,6 +230,7 @@ void PhasedStepper<Kernel, D, Periodic>::detect_air(Domain& dm) {
 /// at time n, and its gauge pressure's push on the metal beside it.
 template <class Kernel, int D, bool Periodic>
 void PhasedStepper<Kernel, D, Periodic>::bubble_force(Domain& dm) {
+  if (air_->bubbles().empty()) return;  // no bubble, no push
   FluidParticles& f = dm.fluid;
   // Each inlet particle's volume inside the cavity: the part of its dx layer past the gate's
   // plane (the front layer is placed dx/2 behind it).
