@@ -25,6 +25,21 @@ AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h
     for (const Box& b : settings_.vents) open = open || near_box(mask_.centre(c), b, mask_.spacing, mask_.dimension);
     open_cell_[size_t(c)] = open;
   }
+  // The cavity cells with a mold cell beside them: the only ones from which a spread into the
+  // mold starts.
+  for (Index c = 0; c < n; ++c) {
+    if (!mask_.inside[size_t(c)]) continue;
+    auto [i, j, k] = mask_.ijk(c);
+    const std::array<int, 3> ijk{i, j, k};
+    bool wall = false;
+    for (int a = 0; a < mask_.dimension && !wall; ++a)
+      for (int sgn : {-1, 1}) {
+        std::array<int, 3> q = ijk;
+        q[a] += sgn;
+        if (q[a] >= 0 && q[a] < mask_.cells[a] && !mask_.inside[size_t(mask_.index(q[0], q[1], q[2]))]) wall = true;
+      }
+    if (wall) wall_cells_.push_back(c);
+  }
   // Regions below (2 dx)^d are below resolution, as in ladle-post. A bubble carries a pressure
   // once it holds a kernel support (a disc or ball of radius 2h): the colour smears the surface
   // over 2h on either side, so a smaller bubble has no dry core and its measured volume swings
@@ -66,7 +81,7 @@ DryRegions AirModel::classify(const std::vector<std::uint8_t>& dry) const {
         const int l = out.label[size_t(c)];
         if (l < 0) continue;
         ++out.cells[size_t(l)];
-        out.centroid[size_t(l)] += mask_.centre(c);
+        out.centroid[size_t(l)] += mask_.centre(i, j, k);
         open[size_t(l)] |= open_cell_[size_t(c)];
         // Faces shared with the mold (a face on the grid's edge is open, not mold).
         auto mold = [&](bool in_grid, Index m) { return in_grid && !mask_.inside[size_t(m)] ? 1 : 0; };
@@ -115,15 +130,15 @@ void AirModel::detect(std::span<const Vec3> x, std::span<const Real> volume, Rea
 
 namespace {
 
-/// Breadth-first layers from the cells where `value` >= 0 (or != `unset`) into the cells that
-/// `may_enter` allows, `layers` deep: each reached cell takes the value of the cell it was
-/// reached from, and its layer goes to `depth`. Deterministic: cells in index order per layer.
+/// Breadth-first layers from the cells `seeds` (in index order; each holds its value, != `unset`)
+/// into the cells that `may_enter` allows, `layers` deep: each reached cell takes the value of
+/// the cell it was reached from, and its layer goes to `depth`. Deterministic: cells in index
+/// order per layer.
 template <class MayEnter>
-void spread(const CavityMask& m, std::vector<int>& value, std::vector<std::uint8_t>& depth, int layers, int unset,
-            MayEnter may_enter) {
-  std::vector<Index> front, next;
-  for (Index c = 0; c < m.n_cells(); ++c)
-    if (value[size_t(c)] != unset) front.push_back(c);
+void spread(const CavityMask& m, std::vector<Index> front, std::vector<int>& value, std::vector<std::uint8_t>& depth,
+            int layers, int unset, MayEnter may_enter) {
+  std::vector<Index> next;
+  const Index stride[3] = {1, Index(m.cells[0]), Index(m.cells[0]) * m.cells[1]};
   for (int layer = 1; layer <= layers && !front.empty(); ++layer) {
     next.clear();
     for (Index c : front) {
@@ -131,10 +146,8 @@ void spread(const CavityMask& m, std::vector<int>& value, std::vector<std::uint8
       const std::array<int, 3> ijk{i, j, k};
       for (int a = 0; a < m.dimension; ++a)
         for (int s : {-1, 1}) {
-          std::array<int, 3> q = ijk;
-          q[a] += s;
-          if (q[a] < 0 || q[a] >= m.cells[a]) continue;
-          const Index n = m.index(q[0], q[1], q[2]);
+          if (ijk[a] + s < 0 || ijk[a] + s >= m.cells[a]) continue;
+          const Index n = c + s * stride[a];
           if (value[size_t(n)] != unset || !may_enter(n)) continue;
           value[size_t(n)] = value[size_t(c)];
           depth[size_t(n)] = std::uint8_t(layer);
@@ -145,6 +158,14 @@ void spread(const CavityMask& m, std::vector<int>& value, std::vector<std::uint8
   }
 }
 
+/// The cells where `value` != `unset`, in index order.
+std::vector<Index> set_cells(const std::vector<int>& value, int unset) {
+  std::vector<Index> out;
+  for (size_t c = 0; c < value.size(); ++c)
+    if (value[c] != unset) out.push_back(Index(c));
+  return out;
+}
+
 }  // namespace
 
 void AirModel::build_fields(const std::vector<float>* colour) {
@@ -152,21 +173,21 @@ void AirModel::build_fields(const std::vector<float>* colour) {
   const auto& tags = tracker_.cell_tags();
   auto& bubbles = tracker_.bubbles();
   const bool fresh_regions = colour != nullptr;
-  owner_.clear();
-  volume_field_.clear();
-  force_field_.clear();
+  field_.clear();
+  live_.clear();
   if (fresh_regions) source_weight_.clear();
   if (bubbles.empty() || Index(tags.size()) != n) return;
+  std::vector<int> owner;
   std::vector<std::uint8_t> depth(size_t(n), 0);
   // The band: the bubble's cells and the cavity cells within 2h, which hold its surface's
   // whole colour transition; the fields reach 2h past it.
-  owner_.assign(size_t(n), -1);
+  owner.assign(size_t(n), -1);
   for (Index c = 0; c < n; ++c)
-    if (tags[size_t(c)] >= 0) owner_[size_t(c)] = tags[size_t(c)];
-  spread(mask_, owner_, depth, reach_, -1, [&](Index c) { return mask_.inside[size_t(c)] != 0; });
+    if (tags[size_t(c)] >= 0) owner[size_t(c)] = tags[size_t(c)];
+  spread(mask_, set_cells(owner, -1), owner, depth, reach_, -1, [&](Index c) { return mask_.inside[size_t(c)] != 0; });
   std::vector<std::uint8_t> in_band(size_t(n), 0);
-  for (Index c = 0; c < n; ++c) in_band[size_t(c)] = owner_[size_t(c)] >= 0;
-  spread(mask_, owner_, depth, 2 * reach_ + 1, -1, [](Index) { return true; });
+  for (Index c = 0; c < n; ++c) in_band[size_t(c)] = owner[size_t(c)] >= 0;
+  spread(mask_, set_cells(owner, -1), owner, depth, 2 * reach_ + 1, -1, [](Index) { return true; });
   const Real vc = mask_.cell_volume();
   auto corrected = [&](Index c) {
     const float ref = reference_[size_t(c)];
@@ -182,29 +203,30 @@ void AirModel::build_fields(const std::vector<float>* colour) {
     for (Index c = 0; c < n; ++c)
       if (mask_.inside[size_t(c)]) nearest[size_t(c)] = in_band[size_t(c)] ? int(c) : -2;
     std::vector<std::uint8_t> mold_depth(size_t(n), 0);
-    spread(mask_, nearest, mold_depth, reach_, -1, [&](Index c) { return !mask_.inside[size_t(c)]; });
+    spread(mask_, wall_cells_, nearest, mold_depth, reach_, -1, [&](Index c) { return !mask_.inside[size_t(c)]; });
     for (int& v : nearest) v = v == -2 ? -1 : v;
     for (Index c = 0; c < n; ++c) {
       const int from = nearest[size_t(c)];
-      if (from < 0 || owner_[size_t(c)] != owner_[size_t(from)]) continue;
+      if (from < 0 || owner[size_t(c)] != owner[size_t(from)]) continue;
       source_weight_[size_t(c)] = float(std::clamp(1.0 - (*colour)[size_t(from)] / corrected(from), 0.0, 1.0));
     }
     for (Bubble& b : bubbles) {
       b.detected_volume = 0;
       b.liquid_pending = true;
     }
+    // V_b(t_d): the wall-corrected dry fraction 1 - C/C_ref integrated over the band.
     for (Index c = 0; c < n; ++c)
-      if (in_band[size_t(c)]) bubbles[size_t(owner_[size_t(c)])].detected_volume += vc;
+      if (in_band[size_t(c)])
+        bubbles[size_t(owner[size_t(c)])].detected_volume += vc * (1.0 - (*colour)[size_t(c)] / corrected(c));
   }
-  volume_field_.assign(size_t(n), 0.0f);
-  force_field_.assign(size_t(n), Eigen::Vector3f::Zero());
-  wet_field_.assign(fresh_regions ? size_t(n) : 0, 0.0f);
+  field_.assign(size_t(n), FieldCell{});
+  for (Index c = 0; c < n; ++c) field_[size_t(c)].owner = owner[size_t(c)];
   const auto& cells = mask_.cells;
   // The sums change only within 2h of a change of owner, weight or band: elsewhere S_b is the
   // cell's weight (the kernel sums to 1 over the grid) and grad S_b is 0.
   std::vector<std::uint8_t> change(size_t(n), 0);
   for (Index c = 0; c < n; ++c) {
-    if (owner_[size_t(c)] < 0) continue;
+    if (owner[size_t(c)] < 0) continue;
     auto [i, j, k] = mask_.ijk(c);
     const std::array<int, 3> ijk{i, j, k};
     for (int a = 0; a < mask_.dimension && !change[size_t(c)]; ++a)
@@ -216,7 +238,7 @@ void AirModel::build_fields(const std::vector<float>* colour) {
           break;
         }
         const Index m = mask_.index(q[0], q[1], q[2]);
-        if (owner_[size_t(m)] != owner_[size_t(c)] || source_weight_[size_t(m)] != source_weight_[size_t(c)] ||
+        if (owner[size_t(m)] != owner[size_t(c)] || source_weight_[size_t(m)] != source_weight_[size_t(c)] ||
             in_band[size_t(m)] != in_band[size_t(c)] || reference_[size_t(m)] != reference_[size_t(c)]) {
           change[size_t(c)] = 1;
           break;
@@ -226,115 +248,127 @@ void AirModel::build_fields(const std::vector<float>* colour) {
   const std::vector<std::uint8_t> compute = dilate_cells(mask_, change, reach_);
   Real kernel_sum = 0;
   for (const Offset& o : stencil_) kernel_sum += vc * o.w;
+  // Linear offsets of the stencil, for the cells at least reach_ cells from the grid's edge.
+  const Index sy = cells[0], sz = Index(cells[0]) * cells[1];
+  std::vector<Index> linear(stencil_.size());
+  for (size_t o = 0; o < stencil_.size(); ++o) linear[o] = stencil_[o].di + stencil_[o].dj * sy + stencil_[o].dk * sz;
+  const int kr = mask_.dimension == 3 ? reach_ : 0;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (Index c = 0; c < n; ++c) {
-    const int b = owner_[size_t(c)];
+    const int b = owner[size_t(c)];
     if (b < 0) continue;
+    FieldCell& out = field_[size_t(c)];
     if (!compute[size_t(c)]) {
-      volume_field_[size_t(c)] = float(source_weight_[size_t(c)] * kernel_sum);
-      if (fresh_regions && in_band[size_t(c)]) wet_field_[size_t(c)] = float(kernel_sum / corrected(c));
+      out.s = float(source_weight_[size_t(c)] * kernel_sum);
       continue;
     }
     auto [i, j, k] = mask_.ijk(c);
-    Real sum = 0, wet = 0;
+    const bool interior = i >= reach_ && j >= reach_ && k >= kr && i + reach_ < cells[0] && j + reach_ < cells[1] &&
+                          k + kr < cells[2];
+    Real sum = 0;
     Vec3 f = Vec3::Zero();
-    for (const Offset& o : stencil_) {
-      const int p = i + o.di, q = j + o.dj, r = k + o.dk;
-      if (p < 0 || q < 0 || r < 0 || p >= cells[0] || q >= cells[1] || r >= cells[2]) continue;
-      const Index m = mask_.index(p, q, r);
-      if (owner_[size_t(m)] != b) continue;
+    for (size_t q = 0; q < stencil_.size(); ++q) {
+      const Offset& o = stencil_[q];
+      Index m = c + linear[q];
+      if (!interior) {
+        const int p = i + o.di, r = j + o.dj, t = k + o.dk;
+        if (p < 0 || r < 0 || t < 0 || p >= cells[0] || r >= cells[1] || t >= cells[2]) continue;
+        m = mask_.index(p, r, t);
+      }
+      if (owner[size_t(m)] != b) continue;
       const Real w = source_weight_[size_t(m)];
+      if (w == 0) continue;
       sum += w * vc * o.w;
       f += w * vc * o.grad;
-      if (fresh_regions && in_band[size_t(m)]) wet += vc / corrected(m) * o.w;
     }
-    volume_field_[size_t(c)] = float(sum);
-    force_field_[size_t(c)] = f.cast<float>();
-    if (fresh_regions) wet_field_[size_t(c)] = float(wet);
+    out.s = float(sum);
+    const Eigen::Vector3f g = f.cast<float>();
+    out.grad[0] = g.x(), out.grad[1] = g.y(), out.grad[2] = g.z();
   }
+  mark_live_cells();
 }
 
-int AirModel::interpolate(const Vec3& x, Real* s, Vec3* f, Real* wet) const {
-  if (owner_.empty()) return -1;
+void AirModel::mark_live_cells() {
+  std::vector<std::uint8_t> live(field_.size(), 0);
+  for (size_t c = 0; c < field_.size(); ++c) {
+    const FieldCell& f = field_[c];
+    live[c] = f.owner >= 0 && (f.s != 0.0f || f.grad[0] != 0.0f || f.grad[1] != 0.0f || f.grad[2] != 0.0f);
+  }
+  live_ = dilate_cells(mask_, live, 1);
+}
+
+int AirModel::interpolate(const Vec3& x, Real* s, Vec3* f) const {
+  if (field_.empty()) return -1;
   const int d = mask_.dimension;
   const auto& cells = mask_.cells;
   std::array<int, 3> i0{0, 0, 0}, near{0, 0, 0};
   std::array<Real, 3> w1{0, 0, 0};
   for (int a = 0; a < d; ++a) {
     const Real u = (x[a] - mask_.origin[a]) / mask_.spacing - 0.5;
-    const Real fl = std::floor(u);
-    i0[a] = int(fl);
-    w1[a] = u - fl;
+    i0[a] = int(floor_index(u));
+    w1[a] = u - Real(i0[a]);
     near[a] = w1[a] < 0.5 ? i0[a] : i0[a] + 1;
     if (near[a] < 0 || near[a] >= cells[a]) return -1;
   }
-  const int b = owner_[size_t(mask_.index(near[0], near[1], near[2]))];
+  const Index nearest = mask_.index(near[0], near[1], near[2]);
+  // Far from every non-zero S_b and grad S_b, the particle adds nothing and is not pushed.
+  if (!live_[size_t(nearest)]) return -1;
+  const int b = field_[size_t(nearest)].owner;
   if (b < 0) return -1;
   // Multi-linear between the 2^d cell centres around x, over those of the same bubble.
-  Real wsum = 0, sv = 0, wv = 0;
+  Real wsum = 0, sv = 0;
   Vec3 fv = Vec3::Zero();
-  const bool with_wet = wet && !wet_field_.empty();
   for (int dz = 0; dz <= (d == 3 ? 1 : 0); ++dz)
     for (int dy = 0; dy <= 1; ++dy)
       for (int dxc = 0; dxc <= 1; ++dxc) {
         const int ci = i0[0] + dxc, cj = i0[1] + dy, ck = d == 3 ? i0[2] + dz : 0;
         if (ci < 0 || cj < 0 || ck < 0 || ci >= cells[0] || cj >= cells[1] || ck >= cells[2]) continue;
         const size_t c = size_t(mask_.index(ci, cj, ck));
-        if (owner_[c] != b) continue;
+        const FieldCell& cell = field_[c];
+        if (cell.owner != b) continue;
         Real w = (dxc ? w1[0] : 1 - w1[0]) * (dy ? w1[1] : 1 - w1[1]);
         if (d == 3) w *= dz ? w1[2] : 1 - w1[2];
         wsum += w;
-        sv += w * volume_field_[c];
-        fv += w * force_field_[c].cast<Real>();
-        if (with_wet) wv += w * wet_field_[c];
+        sv += w * cell.s;
+        fv += w * Vec3(cell.grad[0], cell.grad[1], cell.grad[2]);
       }
   *s = sv / wsum;  // wsum > 0: the nearest corner is one of them
   *f = fv / wsum;
-  if (with_wet) *wet = wv / wsum;
   return b;
 }
 
 void AirModel::push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a, size_t n, const Vec3* inlet_x,
                           const Real* inlet_inside, size_t ni) {
   auto& bubbles = tracker_.bubbles();
-  if (bubbles.empty() || owner_.empty()) return;
+  if (bubbles.empty() || field_.empty()) return;
   // The fluid, then the inlet layers: they cross the gate steadily (the fluid grows a layer at
   // a time), so the bubbles' volumes see the metal enter smoothly. They are not pushed.
   const size_t total = n + ni;
   particle_owner_.resize(total);
   particle_liquid_.resize(total);
   particle_force_.resize(n);
-  const bool first = !wet_field_.empty();  // the first step of a detection
-  particle_wet_.resize(first ? total : 0);
 #pragma omp parallel for schedule(static) if (total > 4096)
   for (size_t i = 0; i < total; ++i) {
-    Real s = 0, wet = 0;
+    Real s = 0;
     Vec3 f = Vec3::Zero();
     const bool fluid = i < n;
-    particle_owner_[i] = interpolate(fluid ? x[i] : inlet_x[i - n], &s, &f, first ? &wet : nullptr);
-    const Real volume = fluid ? m[i] / rho[i] : inlet_inside[i - n];
-    particle_liquid_[i] = volume * s;
+    particle_owner_[i] = interpolate(fluid ? x[i] : inlet_x[i - n], &s, &f);
+    particle_liquid_[i] = (fluid ? m[i] / rho[i] : inlet_inside[i - n]) * s;
     if (fluid) particle_force_[i] = f;
-    // The wall correction of D_b is for particles in the cavity; the inlet's part in it is exact.
-    if (first) particle_wet_[i] = volume * (fluid ? wet : s);
   }
   // Eq. (A2), summed in particle order (the same for every thread count).
-  std::vector<Real> liquid(bubbles.size(), 0.0), wet(bubbles.size(), 0.0);
+  bubble_liquid_.assign(bubbles.size(), 0.0);
   for (size_t i = 0; i < total; ++i)
-    if (particle_owner_[i] >= 0) {
-      liquid[size_t(particle_owner_[i])] += particle_liquid_[i];
-      if (first) wet[size_t(particle_owner_[i])] += particle_wet_[i];
-    }
-  wet_field_.clear();
+    if (particle_owner_[i] >= 0) bubble_liquid_[size_t(particle_owner_[i])] += particle_liquid_[i];
   for (size_t b = 0; b < bubbles.size(); ++b) {
     Bubble& bub = bubbles[b];
+    const Real liquid = bubble_liquid_[b];
     if (bub.liquid_pending) {
-      bub.detected_volume -= wet[b];
-      bub.detected_liquid = liquid[b];
+      bub.detected_liquid = liquid;
       bub.liquid_pending = false;
     }
     // The floor keeps Eq. (A1) finite for a bubble that is all but gone until the next detection.
-    bub.volume = std::max(bub.detected_volume - 2.0 * (liquid[b] - bub.detected_liquid), 1e-3 * resolution_volume_);
+    bub.volume = std::max(bub.detected_volume - 2.0 * (liquid - bub.detected_liquid), 1e-3 * resolution_volume_);
     // Below a kernel support's volume the measure cannot resolve the bubble: its air stays at the
     // atmosphere's state, and a bubble that grows past it closes then.
     if (bub.fresh || bub.volume < resolution_volume_) {
@@ -429,8 +463,7 @@ void AirModel::read_state(StateReader& in) {
 
 size_t AirModel::memory_bytes() const {
   auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(tracker_.cell_tags()) + c(owner_) +
-         c(volume_field_) + c(force_field_) + c(wet_field_) + c(source_weight_) + c(stencil_) + c(particle_owner_) + c(particle_wet_) +
+  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(tracker_.cell_tags()) + c(field_) + c(live_) + c(source_weight_) + c(stencil_) + c(particle_owner_) + c(bubble_liquid_) +
          c(particle_liquid_) + c(particle_force_);
 }
 

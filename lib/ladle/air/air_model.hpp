@@ -28,8 +28,8 @@
 /// t_d the detection. Liquid that moves into the bubble by d A raises L_b by S_b d A = d A / 2 at
 /// its surface. V_b(t_d) is the integral of 1 - C/C_ref (ladle-post's wall-corrected dry
 /// fraction) over the bubble's cells and the cavity cells within 2h of them, which hold the
-/// surface's whole colour transition: sum_c V_c - sum_i V_i D_b(x_i), D_b the smoothed
-/// indicator of that band weighted by 1/C_ref.
+/// surface's whole colour transition: sum_c V_c (1 - C_c / C_ref,c), from the detection's
+/// colour at the cell centres.
 ///
 /// The gauge pressure acts on the metal as the pressure of the missing neighbours at the
 /// bubble's side of its surface. With the symmetric pressure term of Eq. (7), a missing
@@ -112,19 +112,19 @@ class AirModel {
   size_t memory_bytes() const;
   static constexpr size_t bytes_per_cell() {
     return sizeof(std::uint8_t) /*inside*/ + sizeof(float) /*distance*/ + sizeof(float) /*reference*/ +
-           sizeof(std::uint8_t) /*open*/ + sizeof(int) /*tags*/ + sizeof(int) /*owner*/ + sizeof(float) /*S*/ +
-           3 * sizeof(float) /*grad S*/;
+           sizeof(std::uint8_t) /*open*/ + sizeof(int) /*tags*/ + sizeof(FieldCell) /*owner, S, grad S*/ + sizeof(std::uint8_t) /*live*/ +
+           sizeof(float) /*B_b's weight*/;
   }
 
  private:
   DryRegions classify(const std::vector<std::uint8_t>& dry) const;
   void leak_through_walls(Real elapsed);
-  /// owner_, volume_field_, force_field_ from the tracker's cell tags and source_weight_; with
-  /// the detection's `colour`, source_weight_ and wet_field_ first, for each bubble's detected
-  /// volume at the step's first sum (resuming has weights and volumes from the checkpoint).
+  /// field_ from the tracker's cell tags and source_weight_; with the detection's `colour`,
+  /// source_weight_ and each bubble's detected volume first (resuming has them from the
+  /// checkpoint).
   void build_fields(const std::vector<float>* colour);
   /// The field values at x: S_b and grad S_b of the bubble owning x's nearest cell (-1: none).
-  int interpolate(const Vec3& x, Real* s, Vec3* f, Real* wet) const;
+  int interpolate(const Vec3& x, Real* s, Vec3* f) const;
   /// 0 below four kernel supports' volume, rising to 1 at sixteen: the share of a bubble's
   /// gauge pressure that pushes the metal.
   Real resolved_fraction(Real volume) const;
@@ -132,7 +132,7 @@ class AirModel {
   std::vector<int> particle_owner_;    ///< scratch of push_fluid
   std::vector<Real> particle_liquid_;  ///< scratch: V_i S_b(x_i)
   std::vector<Vec3> particle_force_;   ///< scratch: grad S_b(x_i)
-  std::vector<Real> particle_wet_;     ///< scratch: V_i D_b(x_i)
+  std::vector<Real> bubble_liquid_;    ///< scratch: L_b
 
   AirSettings settings_;
   CavityMask mask_;
@@ -140,6 +140,7 @@ class AirModel {
   int reach_ = 1;                        ///< cells within the kernel support 2h
   std::vector<float> reference_;         ///< colour of the full cavity (wall correction)
   std::vector<std::uint8_t> open_cell_;  ///< cells in reach of a vent box or on an open border
+  std::vector<Index> wall_cells_;        ///< cavity cells beside a mold cell, in index order
   Real resolution_volume_ = 0;  ///< a kernel support's volume: smaller bubbles are at p_atm
   Index min_bubble_cells_ = 1;
   int film_cells_ = 0;  ///< open_dry_cells' radius
@@ -155,10 +156,16 @@ class AirModel {
   };
   std::vector<Offset> stencil_;
   // The fields of Eqs. (A2), (A3), from the last detection (rebuilt on resume, never saved).
-  std::vector<int> owner_;
-  std::vector<float> volume_field_;  ///< S_b
-  std::vector<Eigen::Vector3f> force_field_;  ///< grad S_b
-  std::vector<float> wet_field_;     ///< D_b, from a detection to the step's first sum
+  struct FieldCell {
+    int owner = -1;               ///< the bubble b whose fields these are (-1: none)
+    float s = 0;                  ///< S_b
+    float grad[3] = {0, 0, 0};    ///< grad S_b
+  };
+  std::vector<FieldCell> field_;  ///< per cell, packed: push_fluid reads all of it at once
+  /// Per cell: 1 within a cell of a non-zero S_b or grad S_b (small: it stays in cache for the
+  /// particles far from every bubble).
+  std::vector<std::uint8_t> live_;
+  void mark_live_cells();
   std::vector<float> source_weight_; ///< per cell: its weight in B_b (saved: it needs the colour)
 };
 

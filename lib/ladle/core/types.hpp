@@ -19,6 +19,13 @@ using Index = std::int64_t;
 /// 2-thread integrate phase took 11 s against 5 s on one).
 inline constexpr std::size_t kParallelStream = 32768;
 
+/// floor(u) as an integer, for |u| < 2^31: without SSE4.1 std::floor is a call into libm, and
+/// the cell lookups of the air model and the colour function make one per particle or cell.
+inline std::int64_t floor_index(double u) {
+  const auto t = static_cast<std::int64_t>(u);  // truncates towards zero
+  return t - (u < static_cast<double>(t) ? 1 : 0);
+}
+
 /// Version written into every output file (FieldData `ladle_format_version`, JSON key).
 inline constexpr int kFormatVersion = 1;
 

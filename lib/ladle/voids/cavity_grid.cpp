@@ -11,9 +11,7 @@ namespace ladle {
 
 Vec3 CavityMask::centre(Index c) const {
   auto [i, j, k] = ijk(c);
-  Vec3 p = origin + spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
-  if (dimension == 2) p.z() = 0.0;
-  return p;
+  return centre(i, j, k);
 }
 
 Index CavityMask::cavity_cells() const {
@@ -75,7 +73,7 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
   }
   std::array<Index, 3> nb = {1, 1, 1};
   for (int a = 0; a < d; ++a) nb[a] = std::max<Index>(1, Index(std::floor((hi[a] - lo[a]) / bin)) + 1);
-  auto bin_of = [&](const Vec3& p, int a) { return Index(std::floor((p[a] - lo[a]) / bin)); };
+  auto bin_of = [&](const Vec3& p, int a) { return floor_index((p[a] - lo[a]) / bin); };
   const Index nbins = nb[0] * nb[1] * nb[2];
   std::vector<Index> start(size_t(nbins + 1), 0);
   std::vector<Index> bin_index(np);
@@ -86,10 +84,16 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
     ++start[size_t(b + 1)];
   }
   for (Index b = 0; b < nbins; ++b) start[size_t(b + 1)] += start[size_t(b)];
-  std::vector<size_t> sorted(np);
+  // The points and volumes copied in bin order: the cells read them contiguously.
+  std::vector<Vec3> xs(np);
+  std::vector<Real> vs(np);
   {
     std::vector<Index> fillp(start.begin(), start.end() - 1);
-    for (size_t n = 0; n < np; ++n) sorted[size_t(fillp[size_t(bin_index[n])]++)] = n;
+    for (size_t n = 0; n < np; ++n) {
+      const size_t s = size_t(fillp[size_t(bin_index[n])]++);
+      xs[s] = x[n];
+      vs[s] = volume[n];
+    }
   }
   const Real support2 = bin * bin;
   const CubicSpline kernel(h, d);
@@ -101,8 +105,8 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
     std::array<Index, 3> b0 = {0, 0, 0}, b1 = {0, 0, 0};
     bool outside = false;
     for (int a = 0; a < d; ++a) {
-      b0[a] = std::max<Index>(0, Index(std::floor((xc[a] - bin - lo[a]) / bin)));
-      b1[a] = std::min<Index>(nb[a] - 1, Index(std::floor((xc[a] + bin - lo[a]) / bin)));
+      b0[a] = std::max<Index>(0, floor_index((xc[a] - bin - lo[a]) / bin));
+      b1[a] = std::min<Index>(nb[a] - 1, floor_index((xc[a] + bin - lo[a]) / bin));
       if (b0[a] > b1[a]) outside = true;
     }
     if (outside) continue;
@@ -112,12 +116,11 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
         for (Index bx = b0[0]; bx <= b1[0]; ++bx) {
           const Index b = (bz * nb[1] + by) * nb[0] + bx;
           for (Index s = start[size_t(b)]; s < start[size_t(b + 1)]; ++s) {
-            const size_t j = sorted[size_t(s)];
-            Vec3 r = xc - x[j];
+            Vec3 r = xc - xs[size_t(s)];
             if (d == 2) r.z() = 0.0;
             const Real r2 = r.squaredNorm();
             if (r2 >= support2) continue;
-            sum += volume[j] * kernel.w(std::sqrt(r2));
+            sum += vs[size_t(s)] * kernel.w(std::sqrt(r2));
           }
         }
     colour[size_t(c)] = float(sum);

@@ -33,6 +33,10 @@ struct CavityMask {
   }
   /// Cell centre; z = 0 in 2D (where the particles are).
   Vec3 centre(Index c) const;
+  Vec3 centre(int i, int j, int k) const {
+    return {origin.x() + spacing * (i + 0.5), origin.y() + spacing * (j + 0.5),
+            dimension == 2 ? 0.0 : origin.z() + spacing * (k + 0.5)};
+  }
   /// m2 in 2D (per unit depth), m3 in 3D.
   Real cell_volume() const { return dimension == 2 ? spacing * spacing : spacing * spacing * spacing; }
   /// m in 2D (per unit depth), m2 in 3D.
