@@ -10,6 +10,12 @@ casting_3d.stl a flat plate casting 120 x 80 x 20 mm fed at its side, low down, 
                x[-30,0] y[30,50] z[0,10], with a vertical sprue x[-30,-14] y[32,48] rising to
                z = 100 (the pour gate is the sprue's top).
 still_water_tank.stl  the still-water validation tank, x[0,100] y[0,120] z[0,40].
+inverted_cup_tank.stl the inverted-cup tank of docs/validation.md (air held under water):
+               x[0,160] y[0,170] z[0,20] less a cup hanging from the left wall, its roof
+               x[0,92] y[120,132] and its lip x[80,92] y[60,132]; the cup holds x[0,80]
+               y[60,120] and opens downwards. The cup's walls are 12 mm thick: thicker than
+               the Type II ghosts' depth 2h at dx = 3 mm (7.8 mm), so that the ghosts of one
+               face do not reach the fluid beyond the other.
 dam_break_tank.stl    the Martin & Moyce (1952) dam-break tank for a = 57.15 mm: 6a long,
                2.5a high, a deep (x[0,342.9] y[0,142.875] z[0,57.15]).
 
@@ -97,10 +103,13 @@ def main():
     write_ascii_stl(os.path.join(here, "casting_3d.stl"), "casting_3d", casting)
     tank = boxes_surface(add=[((0, 0, 0), (100, 120, 40))], subtract=[])
     write_ascii_stl(os.path.join(here, "still_water_tank.stl"), "still_water_tank", tank)
+    cup = boxes_surface(add=[((0, 0, 0), (160, 170, 20))],
+                        subtract=[((0, 120, 0), (92, 132, 20)), ((80, 60, 0), (92, 120, 20))])
+    write_ascii_stl(os.path.join(here, "inverted_cup_tank.stl"), "inverted_cup_tank", cup)
     dam = boxes_surface(add=[((0, 0, 0), (342.9, 142.875, 57.15))], subtract=[])
     write_ascii_stl(os.path.join(here, "dam_break_tank.stl"), "dam_break_tank", dam)
     print(f"seed_mold.stl: {len(seed)} triangles; casting_3d.stl: {len(casting)} triangles; "
-          f"tanks: {len(tank)}, {len(dam)} triangles")
+          f"tanks: {len(tank)}, {len(cup)}, {len(dam)} triangles")
 
 
 if __name__ == "__main__":
