@@ -54,6 +54,7 @@ AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h
   // W and grad W(x - x_c) at the offsets of the cells within 2h: x - x_c = -offset * spacing.
   const CubicSpline kernel(h_, mask_.dimension);
   reach_ = int(std::ceil(2.0 * h_ / mask_.spacing));
+  inverse_spacing_ = 1.0 / mask_.spacing;
   const int kr = mask_.dimension == 3 ? reach_ : 0;
   for (int dk = -kr; dk <= kr; ++dk)
     for (int dj = -reach_; dj <= reach_; ++dj)
@@ -245,7 +246,12 @@ void AirModel::build_fields(const std::vector<float>* colour) {
         }
       }
   }
-  const std::vector<std::uint8_t> compute = dilate_cells(mask_, change, reach_);
+  // ... and only where a cell of non-zero weight is within reach (elsewhere both are exactly 0).
+  std::vector<std::uint8_t> weighted(size_t(n), 0);
+  for (Index c = 0; c < n; ++c) weighted[size_t(c)] = source_weight_[size_t(c)] != 0.0f;
+  std::vector<std::uint8_t> compute = dilate_cells(mask_, change, reach_);
+  const std::vector<std::uint8_t> near_weight = dilate_cells(mask_, weighted, reach_);
+  for (Index c = 0; c < n; ++c) compute[size_t(c)] = compute[size_t(c)] && near_weight[size_t(c)];
   Real kernel_sum = 0;
   for (const Offset& o : stencil_) kernel_sum += vc * o.w;
   // Linear offsets of the stencil, for the cells at least reach_ cells from the grid's edge.
@@ -298,16 +304,20 @@ void AirModel::mark_live_cells() {
 }
 
 int AirModel::interpolate(const Vec3& x, Real* s, Vec3* f) const {
+  return mask_.dimension == 3 ? interpolate_in<3>(x, s, f) : interpolate_in<2>(x, s, f);
+}
+
+template <int D>
+int AirModel::interpolate_in(const Vec3& x, Real* s, Vec3* f) const {
   if (field_.empty()) return -1;
-  const int d = mask_.dimension;
   const auto& cells = mask_.cells;
-  std::array<int, 3> i0{0, 0, 0}, near{0, 0, 0};
-  std::array<Real, 3> w1{0, 0, 0};
-  for (int a = 0; a < d; ++a) {
-    const Real u = (x[a] - mask_.origin[a]) / mask_.spacing - 0.5;
+  int i0[3] = {0, 0, 0}, near[3] = {0, 0, 0};
+  Real w1[3] = {0, 0, 0};
+  for (int a = 0; a < D; ++a) {
+    const Real u = (x[a] - mask_.origin[a]) * inverse_spacing_ - 0.5;
     i0[a] = int(floor_index(u));
     w1[a] = u - Real(i0[a]);
-    near[a] = w1[a] < 0.5 ? i0[a] : i0[a] + 1;
+    near[a] = i0[a] + (w1[a] >= 0.5 ? 1 : 0);
     if (near[a] < 0 || near[a] >= cells[a]) return -1;
   }
   const Index nearest = mask_.index(near[0], near[1], near[2]);
@@ -315,25 +325,34 @@ int AirModel::interpolate(const Vec3& x, Real* s, Vec3* f) const {
   if (!live_[size_t(nearest)]) return -1;
   const int b = field_[size_t(nearest)].owner;
   if (b < 0) return -1;
-  // Multi-linear between the 2^d cell centres around x, over those of the same bubble.
-  Real wsum = 0, sv = 0;
-  Vec3 fv = Vec3::Zero();
-  for (int dz = 0; dz <= (d == 3 ? 1 : 0); ++dz)
-    for (int dy = 0; dy <= 1; ++dy)
-      for (int dxc = 0; dxc <= 1; ++dxc) {
-        const int ci = i0[0] + dxc, cj = i0[1] + dy, ck = d == 3 ? i0[2] + dz : 0;
-        if (ci < 0 || cj < 0 || ck < 0 || ci >= cells[0] || cj >= cells[1] || ck >= cells[2]) continue;
-        const size_t c = size_t(mask_.index(ci, cj, ck));
-        const FieldCell& cell = field_[c];
-        if (cell.owner != b) continue;
-        Real w = (dxc ? w1[0] : 1 - w1[0]) * (dy ? w1[1] : 1 - w1[1]);
-        if (d == 3) w *= dz ? w1[2] : 1 - w1[2];
-        wsum += w;
-        sv += w * cell.s;
-        fv += w * Vec3(cell.grad[0], cell.grad[1], cell.grad[2]);
-      }
-  *s = sv / wsum;  // wsum > 0: the nearest corner is one of them
-  *f = fv / wsum;
+  // Multi-linear between the 2^D cell centres around x, over those of the same bubble.
+  const Index stride[3] = {1, Index(cells[0]), Index(cells[0]) * cells[1]};
+  const Index base = Index(i0[0]) + Index(i0[1]) * stride[1] + Index(i0[2]) * stride[2];
+  bool whole = true;  // all 2^D corners in the grid
+  for (int a = 0; a < D; ++a) whole = whole && i0[a] >= 0 && i0[a] + 1 < cells[a];
+  Real wsum = 0, sv = 0, fx = 0, fy = 0, fz = 0;
+  for (int corner = 0; corner < (1 << D); ++corner) {
+    Real w = 1;
+    Index c = base;
+    bool in_grid = true;
+    for (int a = 0; a < D; ++a) {
+      const int up = (corner >> a) & 1;
+      w *= up ? w1[a] : 1 - w1[a];
+      c += up * stride[a];
+      if (!whole) in_grid = in_grid && i0[a] + up >= 0 && i0[a] + up < cells[a];
+    }
+    if (!in_grid) continue;
+    const FieldCell& cell = field_[size_t(c)];
+    if (cell.owner != b) continue;
+    wsum += w;
+    sv += w * cell.s;
+    fx += w * cell.grad[0];
+    fy += w * cell.grad[1];
+    if (D == 3) fz += w * cell.grad[2];
+  }
+  const Real inv = 1.0 / wsum;  // wsum > 0: the nearest corner is one of them
+  *s = sv * inv;
+  *f = Vec3(fx * inv, fy * inv, fz * inv);
   return b;
 }
 

@@ -125,6 +125,8 @@ class AirModel {
   void build_fields(const std::vector<float>* colour);
   /// The field values at x: S_b and grad S_b of the bubble owning x's nearest cell (-1: none).
   int interpolate(const Vec3& x, Real* s, Vec3* f) const;
+  template <int D>
+  int interpolate_in(const Vec3& x, Real* s, Vec3* f) const;
   /// 0 below four kernel supports' volume, rising to 1 at sixteen: the share of a bubble's
   /// gauge pressure that pushes the metal.
   Real resolved_fraction(Real volume) const;
@@ -138,6 +140,7 @@ class AirModel {
   CavityMask mask_;
   Real dx_, h_, stiffness_;
   int reach_ = 1;                        ///< cells within the kernel support 2h
+  Real inverse_spacing_ = 1;             ///< 1 / the cavity grid's spacing
   std::vector<float> reference_;         ///< colour of the full cavity (wall correction)
   std::vector<std::uint8_t> open_cell_;  ///< cells in reach of a vent box or on an open border
   std::vector<Index> wall_cells_;        ///< cavity cells beside a mold cell, in index order
