@@ -73,7 +73,7 @@ def main():
           "Cubic spline kernel, h = 1.3 dx, Morris laminar viscosity, density diffusion delta = 0.1,",
           "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.",
           "The same tanks as case files through the CAD pipeline (ladle-mesh, ladle-solve) are in",
-          "`data/cases/validation/` (still water 2D/3D, dam break 2D/3D).", ""]
+          "`data/cases/validation/` (still water 2D/3D, dam break 2D/3D, the inverted cup of air 2D).", ""]
     minutes = sum(r["wall_seconds"] for r in v.values() if isinstance(r, dict) and "wall_seconds" in r) / 60
     if quick:
         md += ["**These figures come from `scripts/validate --quick`, the CI resolutions** (the dx column",
@@ -229,7 +229,7 @@ def main():
            "sensor's area and finer dx are the next steps; the figure here is a fail.", ""]
 
     # Section 5 comes from the CI-size air tests (tests/air/), not from ladle-validate.
-    md += ['## 5. Entrapped air (issue 15; CI size, tests/air/, 2026-12-15, commit c13e188)',
+    md += ['## 5. Entrapped air (issue 15; CI size, tests/air/ and tests/validation/test_inverted_cup.cpp, 2026-12-17, commit a4d15e1)',
            '',
            'The air model of docs/architecture.md ("Entrapped air") against p A and Boyle. These run in',
            '`scripts/test`; their figures are printed by the tests.',
@@ -239,20 +239,23 @@ def main():
            "| flat water surface under a bubble at +10 kPa, 2D (dx = 2 mm) | push on the water −0.09 % off p A, sideways 0.9 % (the test's cavity grid is 0.6 mm off the box) | 2 % | pass |",
            '| the same in 3D (dx = 5 mm) | −0.55 % off p A | 2 % | pass |',
            '| a bubble at p_atm; one below it | no push (< 1e-9 N/m); a pull | sign | pass |',
-           "| closed 2D box (40 x 60 mm, dx = 1 mm) filled from below at 0.5 m/s, no vent, κ = 1.4 | the air's volume within 1.48 % of ladle-post's dry volume of the cavity (an independent measure) up to a gauge of 20.2 kPa; the air mass kept exactly; p = p_atm (V0/V)^κ by construction | 2 % | pass |",
-           '| the same, κ = 1 | within 1.48 %, up to 20.7 kPa | 2 % | pass |',
-           "| the level in that box | 0.74 mm (κ = 1.4) and 0.84 mm (κ = 1) below the liquid's volume sum m/ρ over the width | dx | pass, but see below |",
+           "| closed 2D box (40 x 60 mm, dx = 1 mm) filled from below at 0.5 m/s, no vent, κ = 1.4 | the air's volume within 1.05 % of ladle-post's dry volume of the cavity (an independent measure) up to a gauge of 20.7 kPa; the air mass kept exactly; p = p_atm (V0/V)^κ by construction | 2 % | pass |",
+           '| the same, κ = 1 | within 1.01 %, up to 20.4 kPa | 2 % | pass |',
+           "| the level in that box, at the instant the gauge passes 20 kPa | 0.28 mm (κ = 1.4) and 1.63 mm (κ = 1) below the liquid's volume sum m/ρ over the width | dx | κ = 1.4 pass; κ = 1 **fail** (0.84 mm before commit f0a4b2d); see below |",
            '| air above still water in a closed 2D tank (dx = 4 mm, c0 = 10 m/s) for 1 s | gauge within 557 Pa of p_atm (the air layer is 5 dx thin: its volume reads within 0.4 %) | below ρ g H = 981 Pa | pass |',
+           '| inverted cup: 80 x 60 mm of air under 95 mm of water in a 2D tank (`data/cases/validation/inverted-cup-2d.toml`, dx = 3 mm, κ = 1, p_atm = 3 kPa so that the head compresses it by 20 %), 1.5 s, the last 30 % averaged | the volume −0.33 % from Boyle with the head measured between the levels (the air gave up 20.5 %); the level inside the cup +0.02 dx from where that volume puts it; air mass kept to 1e-15 | 2 %; dx | pass |',
            '',
            "- The issue asks for the pressure against p_atm (V0/V)^κ with V from the inlet's volume less",
            "  the liquid's compression. Against that volume the model's gauge pressure runs up to 10 % to",
            '  50 % low in the closed box, because the SPH column under pressure packs closer than its m/ρ',
-           '  says (its level ends 0.7 to 0.8 mm, a tenth of its height, below m/ρ over the width): the model',
+           '  says (its level ends 0.3 to 1.6 mm below m/ρ over the width, read at one instant): the model',
            '  measures the air the particles leave, which is what a pore is in the run. So the check here',
            "  is against ladle-post's dry volume, an independent measure of the same air. The packing is a",
            "  weakly compressible SPH matter, not the air model's, and it is left open.",
-           '- Not done: the inverted cup (a closed-top box of air under water in a tank) needs a mold with',
-           '  an internal cup that the test support cannot build yet.',
+           '- The inverted cup runs at 3 kPa of atmosphere: at 101 kPa the 0.9 kPa head would take under',
+           '  1 % of the air, inside the 2 % tolerance of any model, with air or without. Its walls are',
+           "  12 mm thick: walls thinner than the Type II ghosts' depth (2h) let one face's ghosts reach",
+           "  the fluid beyond the other (ladle-mesh does not yet warn of such walls).",
            '- Since this commit the validation tanks of sections 1 to 4 are open at the top (a vent over',
            '  the lid, as in the experiments), so their air stays at p_atm; the figures above them predate',
            '  the air model and were not rerun.', ""]

@@ -398,7 +398,8 @@ void AirModel::push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a
   }
   const Real p_atm = settings_.atmospheric_pressure;
   push_gauge_.resize(bubbles.size());
-  for (size_t b = 0; b < bubbles.size(); ++b) push_gauge_[b] = resolved_fraction(bubbles[b].volume) * (bubbles[b].pressure - p_atm);
+  for (size_t b = 0; b < bubbles.size(); ++b)
+    push_gauge_[b] = resolved_fraction(bubbles[b].volume) * (bubbles[b].pressure - p_atm);
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (size_t i = 0; i < n; ++i) {
     const int b = particle_owner_[i];
@@ -482,8 +483,9 @@ void AirModel::read_state(StateReader& in) {
 
 size_t AirModel::memory_bytes() const {
   auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(tracker_.cell_tags()) + c(field_) + c(live_) + c(source_weight_) + c(stencil_) + c(particle_owner_) + c(bubble_liquid_) +
-         c(particle_liquid_) + c(particle_force_);
+  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(tracker_.cell_tags()) + c(field_) +
+         c(live_) + c(source_weight_) + c(stencil_) + c(wall_cells_) + c(particle_owner_) + c(bubble_liquid_) +
+         c(particle_liquid_) + c(particle_force_) + c(push_gauge_);
 }
 
 }  // namespace ladle

@@ -112,8 +112,8 @@ class AirModel {
   size_t memory_bytes() const;
   static constexpr size_t bytes_per_cell() {
     return sizeof(std::uint8_t) /*inside*/ + sizeof(float) /*distance*/ + sizeof(float) /*reference*/ +
-           sizeof(std::uint8_t) /*open*/ + sizeof(int) /*tags*/ + sizeof(FieldCell) /*owner, S, grad S*/ + sizeof(std::uint8_t) /*live*/ +
-           sizeof(float) /*B_b's weight*/;
+           sizeof(std::uint8_t) /*open*/ + sizeof(int) /*tags*/ + sizeof(FieldCell) /*owner, S, grad S*/ +
+           sizeof(std::uint8_t) /*live*/ + sizeof(float) /*B_b's weight*/;
   }
 
  private:
