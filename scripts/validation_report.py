@@ -69,7 +69,7 @@ def main():
     md = ["# Validation", "",
           "Written by `scripts/validate` from `ladle-validate` (tests/validation/scenarios.cpp); the same",
           "scenarios run at coarser resolution as GoogleTests in `scripts/test`. Reference data are the",
-          "experiments in `../shared/refdata/` (see its README for provenance) and analytic solutions.",
+          "experiments in `data/refdata/` (see its README for provenance) and analytic solutions.",
           "Cubic spline kernel, h = 1.3 dx, Morris laminar viscosity, density diffusion delta = 0.1,",
           "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.",
           "The same tanks as case files through the CAD pipeline (ladle-mesh, ladle-solve) are in",

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # One GoogleTest executable per module, mirroring lib/ladle/<module>.
-# LADLE_REFDATA points at ../shared/refdata beside the checkout; LADLE_SOURCE_DIR at the repo.
-get_filename_component(LADLE_REFDATA "${CMAKE_SOURCE_DIR}/../shared/refdata" ABSOLUTE)
+# LADLE_REFDATA points at the repository's copy of the reference data (data/refdata, with its
+# provenance); LADLE_SOURCE_DIR at the repo. Nothing outside the checkout is read.
+set(LADLE_REFDATA "${CMAKE_SOURCE_DIR}/data/refdata")
 
 function(ladle_test module)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})

@@ -9,7 +9,7 @@
 
 namespace ladle::validation {
 
-/// Reference series read from ../shared/refdata (columns as named in each file's header).
+/// Reference series read from data/refdata (columns as named in each file's header).
 std::vector<std::vector<double>> read_refdata_csv(const std::string& path);
 
 struct Curve {
@@ -40,7 +40,7 @@ struct DamBreak {
   double dx = 0.05715 / 20;
   double t_star_end = 3.0;      ///< T = t sqrt(2 g / a)
   WallCondition wall = WallCondition::FreeSlip;
-  std::string refdata;          ///< folder ../shared/refdata
+  std::string refdata;          ///< folder data/refdata (the repository's copy)
   Curve front;                  ///< x: T, y: Z/a
   double rms_pysph = 0, rms_lethe = 0;  ///< relative RMS of Z/a against each digitisation, T <= t_star_end
   size_t leaks = 0;
