@@ -256,7 +256,7 @@ def main():
            '  1 % of the air, inside the 2 % tolerance of any model, with air or without. Its walls are',
            "  12 mm thick: walls thinner than the Type II ghosts' depth (2h) let one face's ghosts reach",
            "  the fluid beyond the other (ladle-mesh does not yet warn of such walls).",
-           '- Since this commit the validation tanks of sections 1 to 4 are open at the top (a vent over',
+           '- Since commit 45b8daa the validation tanks of sections 1 to 4 are open at the top (a vent over',
            '  the lid, as in the experiments), so their air stays at p_atm; the figures above them predate',
            '  the air model and were not rerun.', ""]
 
