@@ -29,6 +29,7 @@ struct InvertedCup {
   double level_out = 0;   ///< the level outside it, m
   double air_mass_change = 0;
   int bubbles_seen = 0;   ///< the most bubbles at one detection
+  double dx = 0, p_atm = 0, rho0 = 0, g = 0;  ///< the case's
 };
 
 /// The mean height over columns of width dx in [x0, x1] of the highest particle below `ceiling`,
@@ -53,6 +54,10 @@ InvertedCup settle_inverted_cup() {
   // The cup, run coordinates (the mold's, mm -> m): x [0, 80] mm, roof at y = 120 mm.
   const double dx = c.dx, cup_right = 0.080, roof = 0.120, end = c.end_time;
   InvertedCup r;
+  r.dx = dx;
+  r.p_atm = c.air.atmospheric_pressure;
+  r.rho0 = c.density;
+  r.g = c.gravity.norm();
   double m0 = 0;
   int samples = 0;
   while (sim.time() < end) {
@@ -81,8 +86,8 @@ InvertedCup settle_inverted_cup() {
 // its roof. Without air (model "none") the cup would fill.
 TEST(InvertedCup, AirUnderWaterFollowsBoyleWithItsHead) {
   const InvertedCup r = settle_inverted_cup();
-  const double p_atm = 3000, rho = 1000, g = 9.81, dx = 0.003, width = 0.080, roof = 0.120;
-  const double head = rho * g * (r.level_out - r.level_in);
+  const double p_atm = r.p_atm, dx = r.dx, width = 0.080, roof = 0.120;
+  const double head = r.rho0 * r.g * (r.level_out - r.level_in);
   const double boyle = p_atm * r.v0 / (p_atm + head);
   const double level_boyle = roof - boyle / width;
   std::printf("inverted cup: V0 %.1f mm2, V %.1f mm2 against Boyle's %.1f mm2 (%+.2f %%; the air gave up %.1f %%); "

@@ -11,6 +11,21 @@
 
 namespace ladle {
 
+namespace {
+
+/// The faces that cell c = (i, j, k) shares with mold cells (a face on the grid's edge is open,
+/// not mold).
+int mold_faces(const CavityMask& m, Index c, int i, int j, int k) {
+  const Index sy = m.cells[0], sz = Index(m.cells[0]) * m.cells[1];
+  auto mold = [&](bool in_grid, Index n) { return in_grid && !m.inside[size_t(n)] ? 1 : 0; };
+  int faces = mold(i > 0, c - 1) + mold(i + 1 < m.cells[0], c + 1) + mold(j > 0, c - sy) +
+              mold(j + 1 < m.cells[1], c + sy);
+  if (m.dimension == 3) faces += mold(k > 0, c - sz) + mold(k + 1 < m.cells[2], c + sz);
+  return faces;
+}
+
+}  // namespace
+
 AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness)
     : settings_(settings), mask_(std::move(mask)), dx_(dx), h_(h), stiffness_(liquid_stiffness) {
   reference_ = reference_colour(mask_, h_);
@@ -30,15 +45,7 @@ AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h
   for (Index c = 0; c < n; ++c) {
     if (!mask_.inside[size_t(c)]) continue;
     auto [i, j, k] = mask_.ijk(c);
-    const std::array<int, 3> ijk{i, j, k};
-    bool wall = false;
-    for (int a = 0; a < mask_.dimension && !wall; ++a)
-      for (int sgn : {-1, 1}) {
-        std::array<int, 3> q = ijk;
-        q[a] += sgn;
-        if (q[a] >= 0 && q[a] < mask_.cells[a] && !mask_.inside[size_t(mask_.index(q[0], q[1], q[2]))]) wall = true;
-      }
-    if (wall) wall_cells_.push_back(c);
+    if (mold_faces(mask_, c, i, j, k) > 0) wall_cells_.push_back(c);
   }
   // Regions below (2 dx)^d are below resolution, as in ladle-post. A bubble carries a pressure
   // once it holds a kernel support (a disc or ball of radius 2h): the colour smears the surface
@@ -74,7 +81,6 @@ DryRegions AirModel::classify(const std::vector<std::uint8_t>& dry) const {
   out.wall_faces.assign(nr, 0);
   std::vector<std::uint8_t> open(nr, 0);
   const int nx = mask_.cells[0], ny = mask_.cells[1], nz = mask_.cells[2];
-  const Index sy = nx, sz = Index(nx) * ny;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -84,11 +90,7 @@ DryRegions AirModel::classify(const std::vector<std::uint8_t>& dry) const {
         ++out.cells[size_t(l)];
         out.centroid[size_t(l)] += mask_.centre(i, j, k);
         open[size_t(l)] |= open_cell_[size_t(c)];
-        // Faces shared with the mold (a face on the grid's edge is open, not mold).
-        auto mold = [&](bool in_grid, Index m) { return in_grid && !mask_.inside[size_t(m)] ? 1 : 0; };
-        Index faces = mold(i > 0, c - 1) + mold(i + 1 < nx, c + 1) + mold(j > 0, c - sy) + mold(j + 1 < ny, c + sy);
-        if (mask_.dimension == 3) faces += mold(k > 0, c - sz) + mold(k + 1 < nz, c + sz);
-        out.wall_faces[size_t(l)] += faces;
+        out.wall_faces[size_t(l)] += mold_faces(mask_, c, i, j, k);
       }
   out.kind.resize(nr);
   for (size_t r = 0; r < nr; ++r) {
