@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "ladle/analysis/occupancy.hpp"
 #include "ladle/core/error.hpp"
+#include "ladle/voids/cavity_grid.hpp"
 #include "synthetic.hpp"
 
 using namespace ladle;
@@ -85,3 +91,60 @@ TEST(Occupancy, ThreeDimensionalBlock) {
   EXPECT_NEAR(double(n) / double(m.cavity_cells()), 0.5, 1.0 / 20.0);
   EXPECT_TRUE(wet[size_t(m.index(0, 0, 0))]);  // corner
 }
+
+namespace {
+
+/// The colour at every cavity cell by summing over every point (no bins): the reference for
+/// colour_field's scattered sums.
+std::vector<double> colour_by_all_points(const CavityMask& m, const std::vector<Vec3>& x, const std::vector<Real>& v,
+                                         Real h) {
+  std::vector<double> out(size_t(m.n_cells()), 0.0);
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    if (!m.inside[size_t(c)]) continue;
+    for (size_t s = 0; s < x.size(); ++s) {
+      Vec3 r = m.centre(c) - x[s];
+      if (m.dimension == 2) r.z() = 0;
+      out[size_t(c)] += v[s] * cubic_spline(r.norm(), h, m.dimension);
+    }
+  }
+  return out;
+}
+
+void expect_colour_matches_all_points(int dimension) {
+  const Real dx = 1e-3, h = 1.3 * dx;
+  CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.012, 0.01, 0.008), dx / 2, dimension);
+  for (int j = 0; j < m.cells[1]; ++j) m.inside[size_t(m.index(3, j, 0))] = 0;  // a mold wall
+  std::vector<Vec3> x;
+  std::vector<Real> v;
+  std::mt19937 random(7);
+  auto uniform = [&](Real a, Real b) { return std::uniform_real_distribution<Real>(a, b)(random); };
+  for (int n = 0; n < (dimension == 2 ? 300 : 900); ++n) {
+    // Some points past the grid's edges too: their kernels reach into it.
+    const Real px = uniform(-0.002, 0.014), py = uniform(-0.002, 0.012);
+    x.emplace_back(px, py, dimension == 2 ? 0.0 : uniform(-0.002, 0.01));
+    v.push_back(dimension == 2 ? dx * dx : dx * dx * dx);
+  }
+  const std::vector<double> expected = colour_by_all_points(m, x, v, h);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const std::vector<float> one = colour_field(m, x, v, h);
+  omp_set_num_threads(3);
+  const std::vector<float> three = colour_field(m, x, v, h);
+  omp_set_num_threads(threads);
+  Index compared = 0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    ASSERT_EQ(one[size_t(c)], three[size_t(c)]) << "cell " << c << ": the sums depend on the thread count";
+    if (!m.inside[size_t(c)]) {
+      EXPECT_EQ(one[size_t(c)], 0.0f);
+      continue;
+    }
+    EXPECT_NEAR(one[size_t(c)], expected[size_t(c)], 1e-6 * std::max(1.0, expected[size_t(c)])) << "cell " << c;
+    compared += expected[size_t(c)] > 0.1;
+  }
+  EXPECT_GT(compared, m.n_cells() / 4);  // not a test of empty cells
+}
+
+}  // namespace
+
+TEST(Occupancy, ColourEqualsTheSumOverEveryPoint2D) { expect_colour_matches_all_points(2); }
+TEST(Occupancy, ColourEqualsTheSumOverEveryPoint3D) { expect_colour_matches_all_points(3); }

@@ -112,8 +112,8 @@ class AirModel {
   size_t memory_bytes() const;
   static constexpr size_t bytes_per_cell() {
     return sizeof(std::uint8_t) /*inside*/ + sizeof(float) /*distance*/ + sizeof(float) /*reference*/ +
-           sizeof(std::uint8_t) /*open*/ + sizeof(int) /*tags*/ + sizeof(FieldCell) /*owner, S, grad S*/ +
-           sizeof(std::uint8_t) /*live*/ + sizeof(float) /*B_b's weight*/;
+           sizeof(std::uint8_t) /*open*/ + sizeof(std::uint8_t) /*grid edge*/ + sizeof(int) /*tags*/ +
+           sizeof(FieldCell) /*owner, S, grad S*/ + sizeof(std::uint8_t) /*live*/ + sizeof(float) /*B_b's weight*/;
   }
 
  private:
@@ -123,6 +123,8 @@ class AirModel {
   /// source_weight_ and each bubble's detected volume first (resuming has them from the
   /// checkpoint).
   void build_fields(const std::vector<float>* colour);
+  /// S_b and grad S_b into field_ from the weights (build_fields' last pass).
+  void sum_fields(const std::vector<int>& owner, const std::vector<std::uint8_t>& compute);
   /// The field values at x: S_b and grad S_b of the bubble owning x's nearest cell (-1: none).
   int interpolate(const Vec3& x, Real* s, Vec3* f) const;
   template <int D>
@@ -143,6 +145,9 @@ class AirModel {
   Real inverse_spacing_ = 1;             ///< 1 / the cavity grid's spacing
   std::vector<float> reference_;         ///< colour of the full cavity (wall correction)
   std::vector<std::uint8_t> open_cell_;  ///< cells in reach of a vent box or on an open border
+  /// Per cell: which of its neighbours lie outside the grid (edge_bit), so that the spreads and
+  /// the change test need no division of the cell index.
+  std::vector<std::uint8_t> grid_edge_;
   std::vector<Index> wall_cells_;        ///< cavity cells beside a mold cell, in index order
   Real resolution_volume_ = 0;  ///< a kernel support's volume: smaller bubbles are at p_atm
   Index min_bubble_cells_ = 1;

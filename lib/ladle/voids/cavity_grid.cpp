@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include <omp.h>
 
 #include "ladle/core/error.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
@@ -95,36 +98,54 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
       vs[s] = volume[n];
     }
   }
+  // Each point adds its kernel to the cells within 2h. Summed per cell in the points' bin order,
+  // which is the order in which a cell gathering from the 3^d bins around it would meet them,
+  // so the sums do not depend on the thread count. A thread owns a slab of cells along the last
+  // axis and takes the points that reach it. (A point reaches about (4h/spacing)^d cells; a
+  // gather over the bins tests (6h/dx)^d points per cell, several times as many pairs.)
   const Real support2 = bin * bin;
   const CubicSpline kernel(h, d);
   const Index ncell = mask.n_cells();
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (Index c = 0; c < ncell; ++c) {
-    if (!mask.inside[size_t(c)]) continue;
-    const Vec3 xc = mask.centre(c);
-    std::array<Index, 3> b0 = {0, 0, 0}, b1 = {0, 0, 0};
-    bool outside = false;
-    for (int a = 0; a < d; ++a) {
-      b0[a] = std::max<Index>(0, floor_index((xc[a] - bin - lo[a]) / bin));
-      b1[a] = std::min<Index>(nb[a] - 1, floor_index((xc[a] + bin - lo[a]) / bin));
-      if (b0[a] > b1[a]) outside = true;
-    }
-    if (outside) continue;
-    double sum = 0.0;
-    for (Index bz = b0[2]; bz <= b1[2]; ++bz)
-      for (Index by = b0[1]; by <= b1[1]; ++by)
-        for (Index bx = b0[0]; bx <= b1[0]; ++bx) {
-          const Index b = (bz * nb[1] + by) * nb[0] + bx;
-          for (Index s = start[size_t(b)]; s < start[size_t(b + 1)]; ++s) {
-            Vec3 r = xc - xs[size_t(s)];
+  std::vector<double> sum(size_t(ncell), 0.0);
+  const int slab_axis = d - 1;
+  const Real inv = 1.0 / mask.spacing;
+  // Cells [first, last] along axis a whose centres may lie within 2h of coordinate u (one cell
+  // of margin; the distance test decides).
+  auto cell_range = [&](Real u, int a) {
+    const Real t = (u - mask.origin[a]) * inv - 0.5;
+    const Index first = std::max<Index>(0, floor_index(t - bin * inv) - 1);
+    const Index last = std::min<Index>(mask.cells[a] - 1, floor_index(t + bin * inv) + 1);
+    return std::pair<Index, Index>{first, last};
+  };
+#pragma omp parallel
+  {
+    const int team = omp_get_num_threads(), thread = omp_get_thread_num();
+    const Index slab0 = Index(mask.cells[slab_axis]) * thread / team;
+    const Index slab1 = Index(mask.cells[slab_axis]) * (thread + 1) / team - 1;
+    for (size_t s = 0; s < np; ++s) {
+      const Vec3& p = xs[s];
+      auto [k0, k1] = d == 3 ? cell_range(p.z(), 2) : std::pair<Index, Index>{0, 0};
+      auto [j0, j1] = cell_range(p.y(), 1);
+      Index& t0 = d == 3 ? k0 : j0;
+      Index& t1 = d == 3 ? k1 : j1;
+      t0 = std::max(t0, slab0);
+      t1 = std::min(t1, slab1);
+      if (t0 > t1) continue;
+      const auto [i0, i1] = cell_range(p.x(), 0);
+      for (Index k = k0; k <= k1; ++k)
+        for (Index j = j0; j <= j1; ++j)
+          for (Index i = i0; i <= i1; ++i) {
+            const Index c = mask.index(int(i), int(j), int(k));
+            if (!mask.inside[size_t(c)]) continue;
+            Vec3 r = mask.centre(int(i), int(j), int(k)) - p;
             if (d == 2) r.z() = 0.0;
             const Real r2 = r.squaredNorm();
             if (r2 >= support2) continue;
-            sum += vs[size_t(s)] * kernel.w(std::sqrt(r2));
+            sum[size_t(c)] += vs[s] * kernel.w(std::sqrt(r2));
           }
-        }
-    colour[size_t(c)] = float(sum);
+    }
   }
+  for (Index c = 0; c < ncell; ++c) colour[size_t(c)] = float(sum[size_t(c)]);
   return colour;
 }
 

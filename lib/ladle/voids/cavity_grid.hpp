@@ -53,7 +53,9 @@ CavityMask cavity_mask_from_grid(const ImageGrid& grid, int dimension, const std
 CavityMask box_cavity(const Vec3& lo, const Vec3& hi, Real spacing, int dimension);
 
 /// Colour function of the points `x` with volumes m/rho at every cavity cell centre (0 in mold
-/// cells). Uses a cell list of bin size 2h over the points; parallel over cells.
+/// cells). Each point adds its kernel to the cells within 2h, in the order of a cell list of bin
+/// size 2h over the points (so a cell's sum does not depend on the thread count); parallel over
+/// slabs of cells.
 std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x, std::span<const Real> volume, Real h);
 
 /// The colour function of a completely filled cavity (the kernel integrated over the cavity
