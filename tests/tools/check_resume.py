@@ -13,6 +13,7 @@ leaks.csv and bubbles.csv (the run traps air beside the jet by 0.06 s). The seed
 """
 import filecmp
 import glob
+import json
 import os
 import random
 import shutil
@@ -117,6 +118,25 @@ def main():
         leftovers = [f for f in os.listdir(run_dir) if ".tmp." in f]
         if problems or extra or leftovers:
             print("check_resume: differ from the reference:", problems, "extra:", extra, "temporaries:", leftovers)
+            return 1
+        # run_summary.json's air: the same after the resume, and the bubbles of bubbles.csv's last
+        # snapshot (the stop), with the trapped air their sum.
+        summaries = []
+        for d in (ref_dir, run_dir):
+            with open(os.path.join(d, "run_summary.json")) as f:
+                summaries.append(json.load(f).get("air"))
+        if summaries[0] is None or summaries[0] != summaries[1]:
+            print("check_resume: run_summary.json's air is missing or differs after the resume:", summaries)
+            return 1
+        air = summaries[0]
+        last_time = max(float(l.split(",")[0]) for l in bubble_rows)
+        at_stop = {int(l.split(",")[1]): float(l.split(",")[4]) for l in bubble_rows
+                   if float(l.split(",")[0]) == last_time and l.rstrip("\n").split(",")[8] == ""}
+        in_summary = {b["id"]: b["air_mass_kg"] for b in air["bubbles"]}
+        if set(at_stop) != set(in_summary) or any(abs(at_stop[i] - in_summary[i]) > 1e-8 * max(1.0, abs(at_stop[i]))
+                                                  for i in at_stop) or \
+                abs(air["trapped_air_mass_kg"] - sum(in_summary.values())) > 1e-15:
+            print("check_resume: run_summary.json's bubbles differ from bubbles.csv at the stop:", in_summary, at_stop)
             return 1
         print(f"check_resume: {len(names)} files identical after {kills} kill(s) and resume")
         return 0

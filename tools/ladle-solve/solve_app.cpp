@@ -424,6 +424,28 @@ RunResult SolveRun::run() {
   return result;
 }
 
+/// The air at the stop: its bubbles, and where the air of the others went (kg; 2D: kg/m).
+nlohmann::json air_summary(const AirModel& air) {
+  nlohmann::json a;
+  a["kappa"] = air.settings().kappa;
+  a["period_steps"] = air.settings().period;
+  Real trapped = 0;
+  a["bubbles"] = nlohmann::json::array();
+  for (const Bubble& b : air.bubbles()) {
+    trapped += b.air_mass;
+    a["bubbles"].push_back({{"id", b.id},
+                            {"volume", b.volume},
+                            {"pressure_Pa", b.pressure},
+                            {"air_mass_kg", b.air_mass},
+                            {"centroid", {b.centroid.x(), b.centroid.y(), b.centroid.z()}}});
+  }
+  a["trapped_air_mass_kg"] = trapped;
+  a["vented_air_mass_kg"] = air.tracker().vented_air_mass();
+  a["collapsed_air_mass_kg"] = air.tracker().lost_air_mass();
+  a["wall_leaked_air_mass_kg"] = air.wall_leak_mass();
+  return a;
+}
+
 nlohmann::json SolveRun::summary(const RunResult& r) const {
   const Simulation& sim = *sim_;
   nlohmann::json j;
@@ -451,6 +473,7 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   j["phase_seconds"] = {{"predict", pt.predict}, {"sort", pt.sort},         {"ghosts", pt.ghosts},
                         {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet},
                         {"air_detect", pt.air_detect}, {"air", pt.air}};
+  if (const AirModel* air = sim.air()) j["air"] = air_summary(*air);
   // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
   const double particle_steps = double(r.steps) * double(sim.fluid().size() + sim.ghosts().size());
   j["particle_steps_per_second_upper"] = r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0;
