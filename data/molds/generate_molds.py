@@ -3,7 +3,7 @@
 """Writes Ladle's sample molds as ASCII STL (units: mm), stdlib only.
 
 seed_mold.stl  the seed paper's water-analog mold as reconstructed in
-               shared/seed/SEED-MOLD.md: cavity x[-50,50] y[0,260], gate channel x[-5,5]
+               docs/seed-mold.md: cavity x[-50,50] y[0,260], gate channel x[-5,5]
                y[-20,0], the solid reversed-T obstacle (bar x[-25,25] y[54,64], stem x[-5,5]
                y[64,94]) as an inner shell, extruded z in [0,10].
 casting_3d.stl a flat plate casting 120 x 80 x 20 mm fed at its side, low down, by a runner
