@@ -336,7 +336,7 @@ void AirModel::sum_fields(const std::vector<int>& owner, const std::vector<std::
       const Real wq = kw[q], gx = kgx[q], gy = kgy[q], gz = kgz[q];
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
-        const Real w = Real(weight[m0 + l]) * Real(own[m0 + l] == b[l]);  // (no branch: it vectorises)
+        const Real w = Real(weight[m0 + l]) * Real(own[m0 + l] == b[l]);  // a product, not a branch
         const Real t = w * vc;
         sum[l] += t * wq;
         fx[l] += t * gx;
