@@ -18,8 +18,14 @@ inverted_cup_tank.stl the inverted-cup tank of docs/validation.md (air held unde
                face do not reach the fluid beyond the other.
 dam_break_tank.stl    the Martin & Moyce (1952) dam-break tank for a = 57.15 mm: 6a long,
                2.5a high, a deep (x[0,342.9] y[0,142.875] z[0,57.15]).
+impact_tank_2d.stl    the 2D impact tank of docs/validation.md (issue 16): 4L long and 2.7L
+               high for L = 50 mm, a column L x 2L, so that the front strikes the far wall and
+               runs up into the ceiling's corner (x[0,200] y[0,135] z[0,20]).
+obstacle_tank_3d.stl  the SPHERIC benchmark 2 tank (MARIN's dam break with a box, Kleefsman
+               et al. 2005, J. Comput. Phys. 206, 363; in the layout of PySPH's example) at 1:10:
+               x[0,322] y[0,100] z[0,100], less the box x[242,258] y[30,70] z[0,16.1].
 
-Both are unions (minus holes) of axis-aligned boxes, triangulated on the one grid made of every
+They are unions (minus holes) of axis-aligned boxes, triangulated on the one grid made of every
 box's bounds: every boundary face of a grid cell becomes two triangles, so coplanar faces share
 their edges exactly (no T-junctions) and the surface is closed and manifold. Normals point out
 of the cavity, into the mold (on the obstacle: into the obstacle).
@@ -108,8 +114,12 @@ def main():
     write_ascii_stl(os.path.join(here, "inverted_cup_tank.stl"), "inverted_cup_tank", cup)
     dam = boxes_surface(add=[((0, 0, 0), (342.9, 142.875, 57.15))], subtract=[])
     write_ascii_stl(os.path.join(here, "dam_break_tank.stl"), "dam_break_tank", dam)
+    impact = boxes_surface(add=[((0, 0, 0), (200, 135, 20))], subtract=[])
+    write_ascii_stl(os.path.join(here, "impact_tank_2d.stl"), "impact_tank_2d", impact)
+    obstacle = boxes_surface(add=[((0, 0, 0), (322, 100, 100))], subtract=[((242, 30, 0), (258, 70, 16.1))])
+    write_ascii_stl(os.path.join(here, "obstacle_tank_3d.stl"), "obstacle_tank_3d", obstacle)
     print(f"seed_mold.stl: {len(seed)} triangles; casting_3d.stl: {len(casting)} triangles; "
-          f"tanks: {len(tank)}, {len(cup)}, {len(dam)} triangles")
+          f"tanks: {len(tank)}, {len(cup)}, {len(dam)}, {len(impact)}, {len(obstacle)} triangles")
 
 
 if __name__ == "__main__":

@@ -48,7 +48,9 @@ TEST(WallGuard, SamplesTheSignedDistance) {
 TEST(WallGuard, PutsBackAShallowCrossingAndRemovesTheVelocityIntoTheWall) {
   const WallGuard guard(geometry(), floor_image());
   Vec3 x(0.02, -0.3 * kDx, 0), v_half(0.1, -0.5, 0), v(0.2, -0.4, 0);
-  EXPECT_EQ(guard.check(x, v_half, v), WallContact::PutBack);
+  double depth = -1.0;
+  EXPECT_EQ(guard.check(x, v_half, v, &depth), WallContact::PutBack);
+  EXPECT_NEAR(depth, 0.3 * kDx, 1e-12) << "how far it had crossed the surface";
   EXPECT_NEAR(x.y(), 0.25 * kDx, 1e-12);
   EXPECT_NEAR(x.x(), 0.02, 1e-12);
   EXPECT_NEAR(v_half.y(), 0.0, 1e-12);

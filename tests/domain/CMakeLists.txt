@@ -1,1 +1,1 @@
-ladle_test(domain SOURCES test_domain.cpp)
+ladle_test(domain SOURCES test_domain.cpp test_sound_speed.cpp)

@@ -5,6 +5,7 @@
 
 #include "ladle/core/error.hpp"
 #include "ladle/io/case_config.hpp"
+#include "ladle/io/case_keys.hpp"
 
 using namespace ladle;
 
@@ -68,6 +69,24 @@ TEST(CaseConfig, TensionLimitIsANumberOrNone) {
   // "none" survives the resolved case that checkpoints compare.
   CaseConfig none = parse_case(with("\"none\""), "case.toml", "/base");
   EXPECT_TRUE(std::isinf(parse_case(resolved_case_toml(none), "resolved.toml", "/").tension_limit));
+}
+
+TEST(CaseConfig, SoundSpeedIsAutoOrAQuantity) {
+  auto with = [](const std::string& value) { return std::string(kMinimal) + "\n[fluid]\nsound_speed = " + value + "\n"; };
+  EXPECT_EQ(parse_case(kMinimal, "case.toml", "/base").sound_speed, kAutoValue);  // the default
+  EXPECT_EQ(parse_case(with("\"auto\""), "case.toml", "/base").sound_speed, kAutoValue);
+  EXPECT_DOUBLE_EQ(parse_case(with("\"2500 cm/s\""), "case.toml", "/base").sound_speed, 25.0);
+  EXPECT_DOUBLE_EQ(parse_case(with("30"), "case.toml", "/base").sound_speed, 30.0);
+  // A typed 0 is not "auto".
+  EXPECT_EQ(error_of(with("0")), "case.toml: fluid.sound_speed (line 22): must be positive");
+  EXPECT_EQ(error_of(with("\"fast\"")),
+            "case.toml: fluid.sound_speed (line 22): 'fast' is neither \"auto\" nor a number with a unit (m/s)");
+  EXPECT_EQ(error_of(with("\"40 mph\"")).find("unknown unit 'mph'") != std::string::npos, true);
+  // Both survive the resolved case.
+  const CaseConfig a = parse_case(resolved_case_toml(parse_case(kMinimal, "case.toml", "/base")), "r.toml", "/");
+  EXPECT_EQ(a.sound_speed, kAutoValue);
+  const CaseConfig n = parse_case(resolved_case_toml(parse_case(with("30"), "case.toml", "/base")), "r.toml", "/");
+  EXPECT_DOUBLE_EQ(n.sound_speed, 30.0);
 }
 
 TEST(CaseConfig, UnknownKeyIsNamed) {

@@ -16,6 +16,7 @@
 #include "ladle/core/hash.hpp"
 #include "ladle/core/progress.hpp"
 #include "ladle/integrate/simulation.hpp"
+#include "ladle/io/case_keys.hpp"
 #include "ladle/io/point_cloud.hpp"
 #include "ladle/io/state_file.hpp"
 
@@ -39,6 +40,12 @@ double read_cavity_volume(const std::filesystem::path& report_path) {
   } catch (const std::exception&) {
   }
   return 0.0;
+}
+
+std::string format_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
 }
 
 constexpr const char* kCheckpointPrefix = "checkpoint_";
@@ -141,7 +148,9 @@ class SolveRun {
   nlohmann::json summary(const RunResult& r) const;
 
   static constexpr double kEps = 1e-12;
-  const CaseConfig& config_;
+  CaseConfig config_;  ///< as read, with the sound speed resolved
+  bool sound_speed_auto_ = false;
+  ExpectedSpeed expected_speed_;
   const RunOptions& options_;
   const std::filesystem::path run_dir_;
   std::optional<ImageGrid> cavity_;
@@ -173,27 +182,28 @@ SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
   ensure_writable_directory(run_dir_, config.case_file.string());
   if (config.threads > 0) omp_set_num_threads(config.threads);
   settings.set_period_from_mesh(mesh, mesh_file.string());
+  sound_speed_auto_ = settings.sound_speed == kAutoValue;
+  expected_speed_ = settings.resolve_sound_speed(mesh, mesh_file.string());
+  config_.sound_speed = settings.sound_speed;
   sim_ = std::make_unique<Simulation>(settings, mesh, cavity_ ? &*cavity_ : nullptr);
-  fingerprint_ = case_fingerprint(config);
+  fingerprint_ = case_fingerprint(config_);
 }
 
-// Weak compressibility needs c >= 10 |v|max: warn when the gate or free fall may exceed it.
+// Weak compressibility needs c0 >= 10 |v|max (sound_speed.hpp). "auto" says what it chose; a
+// number below the rule is a warning even with --quiet, since impacts may end the run.
 void SolveRun::warn_sound_speed() const {
-  double vmax = 0.0;
-  for (const auto& g : sim_->gates()) {
-    double v = g.schedule.speed(0, g.open_area);
-    for (auto& [t, vt] : g.schedule.table) v = std::max(v, vt);
-    vmax = std::max(vmax, v);
-  }
-  double height = 0.0;
-  if (cavity_) height = cavity_->spacing * std::max({cavity_->cells[0], cavity_->cells[1], cavity_->cells[2]});
-  const double fall = std::sqrt(2.0 * config_.gravity.norm() * height);
-  const double expected = std::max(vmax, fall);
-  if (config_.sound_speed < 10.0 * expected && !options_.quiet)
+  const ExpectedSpeed& top = expected_speed_;
+  if (sound_speed_auto_) {
+    if (!options_.quiet)
+      std::fprintf(stderr, "ladle-solve: sound speed auto: %.4g m/s, ten times the expected top speed %.3g m/s (%s)\n",
+                   config_.sound_speed, top.speed, top.source.c_str());
+  } else if (config_.sound_speed < kSoundSpeedFactor * top.speed) {
     std::fprintf(stderr,
-                 "ladle-solve: warning: sound speed %.3g m/s is below ten times the expected top speed %.3g m/s "
-                 "(gate velocity, free fall over the mold height): density errors may exceed 1 %%\n",
-                 config_.sound_speed, expected);
+                 "ladle-solve: warning: %s: [fluid] sound_speed %.4g m/s is below ten times the expected top speed "
+                 "%.3g m/s (%s): density errors may pass 1 %% and impacts may trip the guard; \"auto\" would choose "
+                 "%.4g m/s\n",
+                 config_.case_file.c_str(), config_.sound_speed, top.speed, top.source.c_str(), top.auto_sound_speed());
+  }
 }
 
 // A [[vent]] box that misses the cavity grid vents nothing: the air it was meant for is trapped.
@@ -387,7 +397,14 @@ RunResult SolveRun::run() {
   remove_stale_temporaries();
   if (options_.resume) resume_from_checkpoint(); else start_fresh();
   log_ << state_.log;
-  write_text_atomically(run_dir_ / "case.resolved.toml", resolved_case_toml(config_));
+  const std::string chosen =
+      sound_speed_auto_ ? "# [fluid] sound_speed = \"auto\" chose " + format_number(config_.sound_speed) +
+                              " m/s: ten times " + format_number(expected_speed_.speed) + " m/s, " +
+                              expected_speed_.source + "\n"
+                        : "";
+  std::string resolved = resolved_case_toml(config_);
+  resolved.insert(resolved.find('\n') + 1, chosen);  // after the header line
+  write_text_atomically(run_dir_ / "case.resolved.toml", resolved);
   steps_at_last_ = sim_->step_count();
   progress_.emplace("ladle-solve", config_.end_time - config_.start_time, options_.log_interval_s);
   RunResult result;
@@ -459,6 +476,9 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   j["wall_particles"] = sim.walls().size();
   j["leaked_particles"] = r.leaked;
   j["wall_contacts"] = sim.wall_contacts();
+  j["max_wall_penetration_m"] = sim.max_wall_penetration();
+  j["sound_speed_m_s"] = config_.sound_speed;
+  j["expected_top_speed_m_s"] = expected_speed_.speed;
   j["wall_seconds"] = r.wall_seconds;
   j["threads"] = omp_get_max_threads();
   j["rate_loop"] = std::string(sim.rate_loop());

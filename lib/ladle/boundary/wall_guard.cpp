@@ -55,7 +55,7 @@ double WallGuard::signed_distance(const Vec3& p) const {
   return sum;
 }
 
-WallContact WallGuard::check(Vec3& x, Vec3& v_half, Vec3& v) const {
+WallContact WallGuard::check(Vec3& x, Vec3& v_half, Vec3& v, double* depth) const {
   const WallGuardGeometry& g = geometry_;
   for (int a = 0; a < g.dimension; ++a)
     if (a != g.periodic_axis && (x[a] < g.lo[a] || x[a] > g.hi[a])) return WallContact::Leak;
@@ -72,6 +72,7 @@ WallContact WallGuard::check(Vec3& x, Vec3& v_half, Vec3& v) const {
   }
   if (!(grad.norm() > 0) || !std::isfinite(grad.norm())) return WallContact::None;  // no direction: the wall forces act
   const Vec3 normal = grad.normalized();
+  if (depth) *depth = -dist;
   x += (g.put_back - dist) * normal;
   const double vn = v_half.dot(normal);
   if (vn < 0) v_half -= vn * normal;

@@ -55,8 +55,9 @@ class WallGuard {
   /// Trilinear (bilinear in 2D) sample of the signed distance at p; +inf without an image,
   /// -inf outside the image.
   double signed_distance(const Vec3& p) const;
-  /// Tests one particle after its drift; a put-back moves x and removes the velocity into the wall.
-  WallContact check(Vec3& x, Vec3& v_half, Vec3& v) const;
+  /// Tests one particle after its drift; a put-back moves x and removes the velocity into the wall,
+  /// and sets `depth` (if given) to how far x had crossed the surface.
+  WallContact check(Vec3& x, Vec3& v_half, Vec3& v, double* depth = nullptr) const;
   bool has_distance() const { return distance_.has_value(); }
   size_t memory_bytes() const;
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "ladle/core/error.hpp"
 #include "ladle/core/hash.hpp"
@@ -22,6 +23,7 @@ std::string_view limit_name(TimeStepLimit l) {
 }
 
 Domain::Domain(const SolverSettings& s, const PointCloud& mesh) : settings(s) {
+  if (!(s.sound_speed > 0)) throw std::logic_error("Domain: sound speed \"auto\" not resolved (resolve_sound_speed)");
   gates.resize(s.gates.size());
   for (size_t g = 0; g < s.gates.size(); ++g) {
     gates[g].name = s.gates[g].name;
@@ -34,7 +36,7 @@ Domain::Domain(const SolverSettings& s, const PointCloud& mesh) : settings(s) {
   add_mesh_particles(mesh, blocks);
   for (auto& g : gates) {
     if (g.front_layer.empty()) throw InputError("mesh particles", "gate '" + g.name + "'", "has no inlet particles");
-    g.open_area = Real(g.front_layer.size()) * std::pow(s.dx, s.dimension - 1);
+    g.open_area = inlet_open_area(g.front_layer.size(), s.dx, s.dimension);
   }
   fill_blocks_hydrostatic(blocks);
   set_box();
@@ -245,6 +247,7 @@ void Domain::write_state(StateWriter& out) const {
   out.put(steps);
   out.put(ids.next());
   out.put(wall_contacts);
+  out.put(max_wall_penetration);
   out.put(diagnostics);
   out.put(times);
 }
@@ -288,6 +291,7 @@ void Domain::read_state(StateReader& in) {
   steps = in.get<std::int64_t>();
   ids.set_next(in.get<std::int64_t>());
   wall_contacts = in.get<std::int64_t>();
+  max_wall_penetration = in.get<Real>();
   diagnostics = in.get<StepDiagnostics>();
   times = in.get<PhaseTimes>();
 }

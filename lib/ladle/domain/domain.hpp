@@ -78,6 +78,7 @@ struct Domain {
   std::vector<GateInlet> gates;
   std::vector<Leak> leaks;
   std::int64_t wall_contacts = 0;  ///< fluid particles put back into the cavity (all steps)
+  Real max_wall_penetration = 0.0;  ///< m, the deepest a put-back particle had crossed the surface (all steps)
   ParticleIds ids;
   /// The box every particle must stay in: the mesh's particles plus 2h + 2dx on each side
   /// (2D: z within +-h; a periodic axis: the period).

@@ -9,6 +9,7 @@
 
 #include "ladle/core/error.hpp"
 #include "ladle/io/case_config.hpp"
+#include "ladle/io/case_keys.hpp"
 
 namespace ladle {
 
@@ -63,6 +64,17 @@ void SolverSettings::set_period_from_mesh(const PointCloud& mesh, const std::str
     }
   periodic_lo = lo - 0.5 * dx;
   periodic_hi = hi + 0.5 * dx;
+}
+
+ExpectedSpeed SolverSettings::resolve_sound_speed(const PointCloud& mesh, const std::string& mesh_file) {
+  ExpectedSpeed top = expected_top_speed(*this, mesh, mesh_file);
+  if (sound_speed == kAutoValue) {
+    if (!(top.speed > 0))
+      throw InputError(mesh_file, "[fluid] sound_speed", "\"auto\" finds no speed to scale (no gate, no fluid, no "
+                                                        "gravity): set a number");
+    sound_speed = top.auto_sound_speed();
+  }
+  return top;
 }
 
 void SolverSettings::check_mesh(const PointCloud& mesh, const std::string& mesh_file) const {

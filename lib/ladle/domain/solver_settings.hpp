@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ladle/core/case_types.hpp"
+#include "ladle/domain/sound_speed.hpp"
 #include "ladle/io/case_config.hpp"
 #include "ladle/io/point_cloud.hpp"
 
@@ -22,7 +23,9 @@ struct SolverSettings {
   Real h = case_defaults().h_ratio * dx;
   KernelChoice kernel = case_defaults().kernel;
   Real rho0 = case_defaults().density;
-  Real sound_speed = case_defaults().sound_speed;
+  /// m/s. A case's default is "auto" (kAutoValue), which needs the mesh: resolve_sound_speed.
+  /// Settings built in code take 40 m/s, ten times the seed fill's fastest flow.
+  Real sound_speed = 40.0;
   Real viscosity = case_defaults().viscosity;  ///< dynamic, Pa s
   Vec3 gravity = Vec3(0, -9.81, 0);
   WallCondition wall = case_defaults().wall;
@@ -54,6 +57,9 @@ struct SolverSettings {
   /// A periodic run's period: the fluid lattice's extent along the axis (from the mesh's fluid
   /// particles, each standing for a cell of dx). No-op without a periodic axis.
   void set_period_from_mesh(const PointCloud& mesh, const std::string& mesh_file);
+  /// Chooses the sound speed where the case says "auto" (sound_speed.hpp); returns the rule's
+  /// expected top speed either way, for the messages.
+  ExpectedSpeed resolve_sound_speed(const PointCloud& mesh, const std::string& mesh_file);
   /// Throws InputError when the mesh was sampled at another dx or dimension than these
   /// settings (the case changed without meshing again). Meshes without the metadata pass.
   void check_mesh(const PointCloud& mesh, const std::string& mesh_file) const;

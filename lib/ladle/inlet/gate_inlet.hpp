@@ -31,7 +31,7 @@ struct GateInlet {
   std::string name;
   Vec3 normal = Vec3::Zero();          ///< run coordinates, into the cavity
   std::vector<Vec3> front_layer;       ///< positions of layer 0 when freshly placed (dx/2 behind the plane)
-  Real open_area = 0.0;                ///< m2 (3D) or m (2D): particles per layer * dx^(d-1)
+  Real open_area = 0.0;                ///< m2 (3D) or m (2D): inlet_open_area of the front layer
   FlowSchedule schedule;
   Real travelled = 0.0;                ///< m, distance the front layer moved since its placement
   std::int64_t layers_converted = 0;
@@ -45,6 +45,12 @@ struct GateInlet {
   /// Volume of one layer: the largest allowed gap between injected and scheduled volume.
   Real layer_volume() const;
 };
+
+/// A gate's open area from the particles of one inlet layer, each standing for dx^(d-1):
+/// m2 in 3D, m (per unit depth) in 2D.
+inline Real inlet_open_area(size_t layer_particles, Real dx, int dimension) {
+  return Real(layer_particles) * std::pow(dx, dimension - 1);
+}
 
 /// Rebuilds the inlet particles of every gate at time t.
 void place_inlet_particles(const std::vector<GateInlet>& gates, Real t, InletParticles& inlet);

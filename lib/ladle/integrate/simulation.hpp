@@ -51,6 +51,8 @@ class Simulation {
   const std::vector<GateInlet>& gates() const { return domain_.gates; }
   const std::vector<Leak>& leaks() const { return domain_.leaks; }
   std::int64_t wall_contacts() const { return domain_.wall_contacts; }
+  /// m, the deepest a put-back particle had crossed the mold surface, over the run.
+  Real max_wall_penetration() const { return domain_.max_wall_penetration; }
   const SolverSettings& settings() const { return domain_.settings; }
   PointCloud snapshot() const { return domain_.snapshot(); }
   Real fluid_volume() const { return domain_.fluid_volume(); }

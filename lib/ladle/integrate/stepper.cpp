@@ -10,6 +10,7 @@
 
 #include "ladle/boundary/ghost_update.hpp"
 #include "ladle/core/thread_partition.hpp"
+#include "ladle/integrate/guard_advice.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
 #include "ladle/kernels/wendland_c2.hpp"
 #include "ladle/physics/eos_tait.hpp"
@@ -61,13 +62,18 @@ class PhasedStepper final : public Stepper {
   void ghosts(Domain& dm);
   void rates(Domain& dm);
   void choose_dt(Domain& dm, Real dt_cap);
-  /// Returns the put-backs of the drifted particles.
-  long long kick_drift(Domain& dm);
-  void inlets(Domain& dm, long long contacts);
-  [[noreturn]] void fail(const Domain& dm, size_t i, const std::string& what) const;
+  /// The wall guard's put-backs of a step, and the deepest of them past the surface (m).
+  struct WallTally {
+    long long contacts = 0;
+    double deepest = 0.0;
+  };
+  WallTally kick_drift(Domain& dm);
+  void inlets(Domain& dm, WallTally wall);
+  /// Throws InstabilityError naming the step, the particle and `what`, then `advice` if any.
+  [[noreturn]] void fail(const Domain& dm, size_t i, const std::string& what, const std::string& advice = {}) const;
   SphSource fluid_source(const Domain& dm) const;
-  /// Counts a put-back, flags a leak.
-  int guard_particle(FluidParticles& f, size_t i);
+  /// Counts a put-back and keeps its depth in `deepest`, flags a leak.
+  int guard_particle(FluidParticles& f, size_t i, double& deepest);
 
   // Chosen once from the settings.
   const SolverSettings s_;
@@ -166,13 +172,13 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
   timed(times.ghosts, [&] { ghosts(dm); });
   timed(times.rates, [&] { rates(dm); });
   if (air_) timed(times.air, [&] { bubble_force(dm); });
-  long long contacts = 0;
+  WallTally wall;
   timed(times.integrate, [&] {
     choose_dt(dm, dt_cap);
-    contacts = kick_drift(dm);
+    wall = kick_drift(dm);
   });
   ranks_.migrate(dm);
-  timed(times.inlet, [&] { inlets(dm, contacts); });
+  timed(times.inlet, [&] { inlets(dm, wall); });
 }
 
 /// Counting sort of the fluid by cell, its arrays permuted to match; the inlet layers placed
@@ -324,10 +330,12 @@ void PhasedStepper<Kernel, D, Periodic>::rates(Domain& dm) {
 }
 
 template <class Kernel, int D, bool Periodic>
-void PhasedStepper<Kernel, D, Periodic>::fail(const Domain& dm, size_t i, const std::string& what) const {
+void PhasedStepper<Kernel, D, Periodic>::fail(const Domain& dm, size_t i, const std::string& what,
+                                               const std::string& advice) const {
   std::ostringstream o;
   o << "instability at step " << dm.steps << ", t = " << dm.time << " s: " << what << " (fluid particle id "
     << dm.fluid.id[i] << ", position " << dm.fluid.x[i].transpose() << " m)";
+  if (!advice.empty()) o << "; " << advice;
   throw InstabilityError(o.str());
 }
 
@@ -362,6 +370,9 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
   dg.max_speed = std::sqrt(vmax2);
   dg.max_density_deviation = ranks_.max(dev);
   dg.max_acceleration = std::sqrt(amax2);
+  double vmax_inlet = 0.0;
+  for (const auto& g : dm.gates) vmax_inlet = std::max(vmax_inlet, g.speed(dm.time));
+  const double vmax = std::max(dg.max_speed, vmax_inlet);
   if (bad >= 0) fail(dm, size_t(bad), "non-finite velocity, density or acceleration");
   if (dev > s_.max_density_deviation) {
     size_t worst = 0;
@@ -370,12 +381,9 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
     std::ostringstream o;
     o << "density deviation " << dev * 100 << " % exceeds max_density_deviation " << s_.max_density_deviation * 100
       << " %";
-    fail(dm, worst, o.str());
+    const GuardScene scene{dev, s_.max_density_deviation, vmax, s_.sound_speed, s_.h};
+    fail(dm, worst, o.str(), guard_advice(scene));
   }
-
-  double vmax_inlet = 0.0;
-  for (const auto& g : dm.gates) vmax_inlet = std::max(vmax_inlet, g.speed(dm.time));
-  const double vmax = std::max(dg.max_speed, vmax_inlet);
   const double dt_cfl = s_.cfl * s_.h / (s_.sound_speed + vmax);
   const double dt_force = amax2 > 0 ? 0.25 * std::sqrt(s_.h / std::sqrt(amax2)) : 1e300;
   const double nu = s_.viscosity / s_.rho0;
@@ -397,8 +405,10 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
 }
 
 template <class Kernel, int D, bool Periodic>
-int PhasedStepper<Kernel, D, Periodic>::guard_particle(FluidParticles& f, size_t i) {
-  const WallContact c = guard_.check(f.x[i], f.v_half[i], f.v[i]);
+int PhasedStepper<Kernel, D, Periodic>::guard_particle(FluidParticles& f, size_t i, double& deepest) {
+  double depth = 0.0;
+  const WallContact c = guard_.check(f.x[i], f.v_half[i], f.v[i], &depth);
+  deepest = std::max(deepest, depth);
   leaving_[i] = c == WallContact::Leak;
   return c == WallContact::PutBack;
 }
@@ -406,39 +416,41 @@ int PhasedStepper<Kernel, D, Periodic>::guard_particle(FluidParticles& f, size_t
 /// Kick and drift, and in the same pass the wall guard's test; the removals (rare) follow in
 /// `inlets`, after the particles the gates release have had the same test.
 template <class Kernel, int D, bool Periodic>
-long long PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) {
+auto PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) -> WallTally {
   FluidParticles& f = dm.fluid;
   const size_t n = f.size();
   const double dt = dm.dt;
   const double half = 0.5 * dt;
   leaving_.resize(n);
   long long contacts = 0;
-#pragma omp parallel if (n > kParallelStream) reduction(+ : contacts)
+  double deepest = 0.0;
+#pragma omp parallel if (n > kParallelStream) reduction(+ : contacts) reduction(max : deepest)
   for_share(partition_, n, [&](size_t i) {
     f.v_half[i] = f.v[i] + half * f.a[i];
     f.rho_half[i] = f.rho[i] + half * f.drho[i];
     f.x[i] += dt * f.v_half[i];
     fluid_grid_.wrap_position(f.x[i]);
-    contacts += guard_particle(f, i);
+    contacts += guard_particle(f, i, deepest);
   });
   dm.dt_prev = dt;
   dm.time += dt;
   ++dm.steps;
-  return contacts;
+  return {contacts, deepest};
 }
 
 /// Each gate's layers that have moved dx past their place become fluid (section 2.4) and get
 /// the wall guard's test; then the flagged leaks are removed and recorded.
 template <class Kernel, int D, bool Periodic>
-void PhasedStepper<Kernel, D, Periodic>::inlets(Domain& dm, long long contacts) {
+void PhasedStepper<Kernel, D, Periodic>::inlets(Domain& dm, WallTally wall) {
   FluidParticles& f = dm.fluid;
   const size_t n = f.size();
   for (GateInlet& gate : dm.gates)
     advance_gate(gate, dm.time - dm.dt, dm.dt, [&](const Vec3& x, const Vec3& vel) { dm.add_fluid(x, vel); });
   const size_t nl = f.size();
   leaving_.resize(nl);
-  for (size_t i = n; i < nl; ++i) contacts += guard_particle(f, i);
-  dm.wall_contacts += contacts;
+  for (size_t i = n; i < nl; ++i) wall.contacts += guard_particle(f, i, wall.deepest);
+  dm.wall_contacts += wall.contacts;
+  dm.max_wall_penetration = std::max(dm.max_wall_penetration, wall.deepest);
   for (size_t i = nl; i-- > 0;) {
     if (!leaving_[i]) continue;
     dm.leaks.push_back(Leak{dm.time, f.id[i], f.x[i], f.v_half[i]});

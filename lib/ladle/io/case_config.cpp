@@ -163,6 +163,15 @@ KeyValue read_present(Section& s, const CaseKey& k, const CaseSource& src) {
         return std::numeric_limits<Real>::infinity();
       }
       return s.number(key);
+    case KeyType::QuantityOrAuto:
+      if (s.node(key)->is_string()) {
+        const std::string w = s.string(key);
+        if (w == "auto") return kAutoValue;
+        std::string why;
+        if (!parse_quantity(w, k.quantity, &why) && why.find("does not start with a number") != std::string::npos)
+          s.fail(key, "'" + w + "' is neither \"auto\" nor a number with a unit (" + si_unit(k.quantity) + ")");
+      }
+      return s.quantity(key, k.quantity);
     case KeyType::Schedule: break;
   }
   throw std::logic_error("case key " + key + " is read by hand");
@@ -174,15 +183,18 @@ KeyValue read_key(Section& s, const CaseKey& k, const CaseSource& src, const Cas
                   std::optional<KeyValue> fallback = std::nullopt) {
   const std::string key(k.name);
   KeyValue v;
+  bool auto_word = false;  // "auto" skips the range, a number 0 does not
   if (s.has(key)) {
     v = read_present(s, k, src);
+    auto_word = k.type == KeyType::QuantityOrAuto && s.node(key)->is_string() && s.string(key) == "auto";
   } else {
     if (!fallback) fallback = k.default_value(c);
     if (!fallback) s.fail(key, k.only_2d ? "is required when dimension = 2" : "is required");
     v = *fallback;
+    auto_word = k.type == KeyType::QuantityOrAuto && std::get<Real>(v) == kAutoValue;
   }
   if (k.range) {
-    bool none = k.type == KeyType::NumberOrNone && std::isinf(std::get<Real>(v));
+    bool none = (k.type == KeyType::NumberOrNone && std::isinf(std::get<Real>(v))) || auto_word;
     Real x = std::holds_alternative<long>(v) ? static_cast<Real>(std::get<long>(v)) : std::get<Real>(v);
     if (!none && !k.range->contains(x)) s.fail(key, k.range->error());
   }

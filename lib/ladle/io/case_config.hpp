@@ -38,7 +38,7 @@ struct CaseConfig {
   // [fluid]
   Real density = 1000.0;             ///< kg/m3
   Real viscosity = 1.0e-3;           ///< Pa s
-  Real sound_speed = 40.0;           ///< m/s
+  Real sound_speed = 0.0;            ///< m/s; 0 (kAutoValue): "auto", chosen by ladle-solve from the mesh
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s2, 3D coordinates
   ViscosityModel viscosity_model = ViscosityModel::Morris;
 

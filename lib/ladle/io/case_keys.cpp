@@ -134,10 +134,13 @@ std::vector<CaseKey> material_keys() {
        .meaning = "reference density ρ0", .bind = member<&CaseConfig::density>()},
       {.section = "fluid", .name = "viscosity", .type = T::Quantity, .quantity = Q::Viscosity, .range = kNotNegative,
        .meaning = "dynamic viscosity μ", .bind = member<&CaseConfig::viscosity>()},
-      {.section = "fluid", .name = "sound_speed", .type = T::Quantity, .quantity = Q::Velocity, .range = kPositive,
-       .meaning = "numerical sound speed c0 of the Tait EOS, Eq. (11); keep c0 ≥ 10× the fastest flow "
-                  "(ladle-solve warns otherwise)",
-       .bind = member<&CaseConfig::sound_speed>()},
+      {.section = "fluid", .name = "sound_speed", .type = T::QuantityOrAuto, .quantity = Q::Velocity,
+       .range = kPositive,
+       .meaning = "numerical sound speed c0 of the Tait EOS, Eq. (11). `\"auto\"`: ten times the fastest speed the "
+                  "case can reach (each gate's speed plus its free fall to the mold's bottom, the initial fluid's "
+                  "collapse 2√(gH) and free fall), printed and written to case.resolved.toml; a number below "
+                  "that rule is a warning",
+       .allowed_doc = "> 0, or `\"auto\"`", .bind = member<&CaseConfig::sound_speed>()},
       {.section = "fluid", .name = "gravity", .type = T::Vector, .quantity = Q::Acceleration,
        .meaning = "gravity vector in CAD coordinates `[gx, gy, gz]`; projected on the slice plane in 2D",
        .bind = member<&CaseConfig::gravity>()},
@@ -350,7 +353,8 @@ std::string quantity_doc(Quantity q) {
 std::string unit_column(const CaseKey& k) {
   if (!k.unit_doc.empty()) return std::string(k.unit_doc);
   if (k.type == KeyType::Path) return "path";
-  if (k.type == KeyType::Quantity || k.type == KeyType::Vector) return quantity_doc(k.quantity);
+  if (k.type == KeyType::Quantity || k.type == KeyType::QuantityOrAuto || k.type == KeyType::Vector)
+    return quantity_doc(k.quantity);
   return "—";
 }
 
@@ -367,7 +371,10 @@ std::string default_column(const CaseKey& k) {
   if (k.need == KeyNeed::Required) return "required";
   auto v = k.default_value(CaseConfig{});
   if (!v) throw std::logic_error("case key " + std::string(k.section) + "." + std::string(k.name) + " has no default");
-  std::string unit = (k.type == KeyType::Quantity || k.type == KeyType::Vector) ? si_unit(k.quantity) : "";
+  const bool auto_default = k.type == KeyType::QuantityOrAuto && std::get<Real>(*v) == kAutoValue;
+  if (auto_default) return "`\"auto\"`";
+  std::string unit =
+      (k.type == KeyType::Quantity || k.type == KeyType::QuantityOrAuto || k.type == KeyType::Vector) ? si_unit(k.quantity) : "";
   std::string text;
   if (const Real* r = std::get_if<Real>(&*v))
     text = (k.type == KeyType::NumberOrNone && std::isinf(*r)) ? "\"none\"" : doc_number(*r);
@@ -414,6 +421,7 @@ std::string CaseKey::toml(const KeyValue& v) const {
     case KeyType::Axis: return quoted(word(std::get<long>(v)));
     case KeyType::Integer: return std::to_string(std::get<long>(v));
     case KeyType::NumberOrNone: return std::isinf(std::get<Real>(v)) ? quoted("none") : toml_number(std::get<Real>(v));
+    case KeyType::QuantityOrAuto: return std::get<Real>(v) == kAutoValue ? quoted("auto") : scalar(std::get<Real>(v));
     case KeyType::Number:
     case KeyType::Quantity: return scalar(std::get<Real>(v));
     case KeyType::Vector: {

@@ -36,8 +36,12 @@ enum class KeyType {
   Choice,        ///< one of the words of `choices`, stored as the enum value beside it
   Axis,          ///< an axis name of `choices` ('x', 'y', 'z', perhaps 'none')
   NumberOrNone,  ///< a number in `range`, or the word "none" for infinity
+  QuantityOrAuto,  ///< a value of `quantity` in `range`, or the word "auto" (stored as kAutoValue)
   Schedule,      ///< [[time, velocity], ...] ([[gate]] only, read by hand)
 };
+
+/// What a QuantityOrAuto key holds for "auto": the program that reads it chooses the value.
+inline constexpr Real kAutoValue = 0.0;
 
 /// A key's value as read: Real (numbers and quantities, SI), long (integers, enums, axes),
 /// std::string (texts, paths, units), Vec3 (vectors, SI).

@@ -349,6 +349,12 @@ add("case_tension_limit_word", "ladle-solve", 2,
     f'ladle-solve: error: {P}: solver.tension_limit (line 17): must be a number >= 0 or "none"',
     "a tension limit that is neither a number nor none",
     replace=[("end_time = 0.01\n", "tension_limit = \"off\"\nend_time = 0.01\n")])
+add("case_sound_speed_word", "ladle-solve", 2,
+    f'ladle-solve: error: {P}: fluid.sound_speed (line 28): \'fast\' is neither "auto" nor a number with a unit (m/s)',
+    "a sound speed that is neither auto nor a speed", append='\n[fluid]\nsound_speed = "fast"\n')
+add("case_sound_speed_zero", "ladle-solve", 2,
+    f"ladle-solve: error: {P}: fluid.sound_speed (line 28): must be positive",
+    "a sound speed of zero (not auto)", append="\n[fluid]\nsound_speed = 0\n")
 add("case_toml_syntax", "ladle-mesh", 2,
     f"ladle-mesh: error: {P}: line 14, column 6: could not determine value type",
     "a TOML syntax error", replace=[("dx = 1\n", "dx = = 1\n")])
