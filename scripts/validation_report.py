@@ -3,9 +3,11 @@
 
 usage: validation_report.py OUT_DIR REFDATA_DIR DOCS_DIR
 """
+import datetime
 import json
 import math
 import os
+import subprocess
 import sys
 
 import matplotlib
@@ -56,6 +58,23 @@ def save_figure(figs, name):
     return f"![{name.replace('_', ' ')}](validation/{name}.png)"
 
 
+def run_date():
+    return datetime.date.today().isoformat()
+
+
+def run_commit():
+    """The checkout's commit, marked when the tree differs from it; "unknown" outside git."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True, text=True,
+                             check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
+                               capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return rev + (" with uncommitted changes" if dirty else "")
+
+
 def verdict(ok):
     return "pass" if ok else "**FAIL**"
 
@@ -73,7 +92,7 @@ def main():
           "Cubic spline kernel, h = 1.3 dx, Morris laminar viscosity, density diffusion delta = 0.1,",
           "hydrostatic ghost pressure, unless stated. Every case is run with both wall options.",
           "The same tanks as case files through the CAD pipeline (ladle-mesh, ladle-solve) are in",
-          "`data/cases/validation/` (still water 2D/3D, dam break 2D/3D, the inverted cup of air 2D).", ""]
+          "`data/cases/validation/` (still water 2D/3D, dam break 2D/3D, the inverted cup of air 2D, the impacts of section 6).", ""]
     minutes = sum(r["wall_seconds"] for r in v.values() if isinstance(r, dict) and "wall_seconds" in r) / 60
     if quick:
         md += ["**These figures come from `scripts/validate --quick`, the CI resolutions** (the dx column",
@@ -83,6 +102,8 @@ def main():
         md += [f"These figures come from the full-resolution run (`scripts/validate`; this run took {minutes:.0f} min",
                "of solver time on this machine, see Cost at the end); the dx column says which resolution. The",
                "GoogleTests of `scripts/test` run the same scenarios at the coarser CI resolutions of `--quick`.", ""]
+
+    md += [f"Sections 1 to 4: run on {run_date()} at commit {run_commit()}.", ""]
 
     md += ["## 1. Still water in a tank", "",
            "Target: time-averaged pressure within 2 % of rho g (H - z) in every depth bin below the top 3 dx;",
@@ -137,14 +158,27 @@ def main():
            "Square column a = 57.15 mm, height 2a, in a tank 6a long. Surge front Z/a against",
            "T = t sqrt(2g/a), up to T = 3, against two digitisations of the experiment (PySPH and Lethe).",
            "The front is the furthest point at height dx above the floor where the colour function",
-           "reaches 1/2 (ladle-post's wet rule). Target: relative RMS error of Z/a at most 5 %.", "",
-           "| case | dx | RMS vs PySPH | RMS vs Lethe | leaks | verdict |", "|---|---|---|---|---|---|"]
+           "reaches 1/2 (ladle-post's wet rule).", "",
+           "**The time origin is set at one event, not by a fit** (issue 16): the simulated front is",
+           "shifted in time so that it passes each digitisation's first point above Z/a = 1.2 at that",
+           "point's T (PySPH's T = 0.832, Z/a = 1.217; Lethe's T = 0.84, Z/a = 1.23). Target: the",
+           "relative RMS of Z/a over the later points up to T = 3 at most 5 % against both. So that one",
+           "aligned point cannot carry a front of the wrong speed, the verdict also asks for the front's",
+           "speed dZ/dT (least squares over 1.5 <= T <= 3) within 10 % of each digitisation's (our",
+           "addition). The unshifted RMS and the shift (in ms for a = 57.15 mm) stand beside it.", "",
+           "| case | dx | RMS unshifted, PySPH / Lethe | shift | RMS aligned, PySPH / Lethe | dZ/dT: SPH / PySPH / Lethe | leaks | verdict |",
+           "|---|---|---|---|---|---|---|---|"]
+    to_ms = 1e3 / math.sqrt(2 * 9.81 / 0.05715)
     for dim in (2, 3):
         for wall in ("free_slip", "no_slip"):
             r = v[f"dam_break_{dim}d_{wall}"]
-            ok = r["rms_pysph"] <= 0.05 and r["rms_lethe"] <= 0.05 and r["leaks"] == 0
-            md.append(f"| {dim}D {wall} | a/{round(0.05715/r['dx'])} | {100*r['rms_pysph']:.1f} % | "
-                      f"{100*r['rms_lethe']:.1f} % | {r['leaks']} | {verdict(ok)} |")
+            ap, al = r["aligned_pysph"], r["aligned_lethe"]
+            speed_ok = all(a["reached"] and abs(a["slope"] / a["slope_experiment"] - 1) <= 0.10 for a in (ap, al))
+            ok = ap["rms"] <= 0.05 and al["rms"] <= 0.05 and speed_ok and r["leaks"] == 0
+            md.append(f"| {dim}D {wall} | a/{round(0.05715/r['dx'])} | {100*r['rms_pysph']:.1f} % / "
+                      f"{100*r['rms_lethe']:.1f} % | {ap['shift']*to_ms:.1f} / {al['shift']*to_ms:.1f} ms | "
+                      f"{100*ap['rms']:.1f} % / {100*al['rms']:.1f} % | {ap['slope']:.3f} / "
+                      f"{ap['slope_experiment']:.3f} / {al['slope_experiment']:.3f} | {r['leaks']} | {verdict(ok)} |")
     _, py = read_csv(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_pysph.csv"))
     _, le = read_csv(os.path.join(refdata, "dambreak/martin_moyce_1952_surge_front_lethe.csv"))
     py = [(float(r[2]), float(r[3])) for r in py if abs(float(r[1]) - 0.05715) < 1e-6]
@@ -259,6 +293,29 @@ def main():
            '- Since commit 45b8daa the validation tanks of sections 1 to 4 are open at the top (a vent over',
            '  the lid, as in the experiments), so their air stays at p_atm; the figures above them predate',
            '  the air model and were not rerun.', ""]
+
+    # Section 6 comes from the impact tests (tests/validation/test_impacts.cpp), not from ladle-validate.
+    md += ['## 6. Impacts at the sound speed "auto" chooses (issue 16; tests/validation/test_impacts.cpp, 2026-12-17, commit 072b826)',
+           '',
+           '`[fluid] sound_speed = "auto"` (the default, docs/architecture.md) takes ten times the fastest',
+           'speed the case can reach. Two impact cases leave it to "auto", with the guard at its default',
+           '30 % and a vent in their lids. The test runs them at 1 thread; the ladle-solve rows are the',
+           'same cases through ladle-mesh and ladle-solve at 2 threads.',
+           '',
+           '| case | c0 (auto) | run | max density deviation | leaks | wall contacts; deepest | verdict |',
+           '|---|---|---|---|---|---|---|',
+           '| `impact-2d`: tank 4L x 2.7L, column L x 2L, L = 50 mm, dx = 2 mm, to 0.8 s (t sqrt(g/2L) = 7.9) | 19.9 m/s (10 x 2 sqrt(g 2L) = 10 x 1.98 m/s) | ran through; the run-up reached 134.8 mm of the 135 mm ceiling at the far wall | 27.4 % | 0 | 66 (ladle-solve: 85); 0.0029 dx (ladle-solve: 2.3 µm, 0.0012 dx) | pass, with a margin of 2.6 points |',
+           '| the same at 13.9 m/s (7 x 1.98 m/s, where a user\'s dam breaks stopped) | — | the guard tripped at t = 0.2125 s in the ceiling\'s corner; its message asked for "a higher [fluid] sound_speed, at least 28.2 m/s" (the corner jet reached 2.82 m/s) | 29.9 % (the step before) | 0 | — | the test\'s control: auto is what lets it through |',
+           "| `obstacle-3d`: SPHERIC benchmark 2's tank with its box at 1:10 (322 x 100 x 100 mm), dx = 5 mm, 5 500 fluid particles; the test to 0.25 s, ladle-solve to 0.6 s | 14.7 m/s (10 x 2 sqrt(g 0.055 m)) | ran through: the box (about 0.13 s), the far wall (about 0.17 s; 36.6 mm up it by 0.25 s), the wave's return | 11.1 % (to 0.25 s) | 0 | 34 to 0.25 s, 255 to 0.6 s (7 245 steps, 250 s); 0.0071 dx, 0.0079 dx (39.7 µm) | pass |",
+           '',
+           '- The 2D case passes with little margin: its corner jet runs at 1.42 times the collapse speed,',
+           "  so ten times that speed is Mach 0.14 there, not 0.1. The rule is the issue's (and the",
+           "  field's) ten times; a case that trips the guard gets the message above, which names the speed",
+           '  it saw.',
+           '- The composite wall held on these impacts: the deepest contact crossed the surface by under',
+           "  1 % of dx, against the guard's leak limit of dx. So no change of the wall was made.",
+           "- The obstacle case is a robustness check, not a validation against MARIN's gauges (their data",
+           '  are not in `data/refdata/`).', ""]
 
     md += ["## Cost", "", "| run | steps | wall time |", "|---|---|---|"]
     for k in sorted(v):

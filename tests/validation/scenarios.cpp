@@ -173,6 +173,52 @@ void run(StillWater& w) {
   w.wall_seconds = now_s() - t0;
 }
 
+namespace {
+/// Least-squares slope of y against x over the points with lo <= x <= hi.
+double slope_over(const std::vector<std::pair<double, double>>& points, double lo, double hi) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (auto [x, y] : points) {
+    if (x < lo || x > hi) continue;
+    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double det = n * sxx - sx * sx;
+  return det > 0 ? (n * sxy - sx * sy) / det : 0.0;
+}
+}  // namespace
+
+FrontAlignment align_at_event(const Curve& front, const std::vector<std::pair<double, double>>& experiment,
+                              double t_end) {
+  const double kEventZ = 1.2, kSlopeFrom = 1.5, kSlopeTo = 3.0;
+  FrontAlignment a;
+  std::vector<std::pair<double, double>> ref = experiment;
+  std::sort(ref.begin(), ref.end());
+  const auto event = std::find_if(ref.begin(), ref.end(), [&](const auto& p) { return p.second > kEventZ; });
+  if (event == ref.end()) return a;
+  a.event_T = event->first;
+  a.event_z = event->second;
+  // The simulated T at which the front first reaches event_z, between two samples.
+  for (size_t k = 1; k < front.x.size() && !a.reached; ++k) {
+    if (front.y[k] < a.event_z) continue;
+    const double f = (a.event_z - front.y[k - 1]) / (front.y[k] - front.y[k - 1]);
+    a.shift = a.event_T - (front.x[k - 1] + f * (front.x[k] - front.x[k - 1]));
+    a.reached = true;
+  }
+  if (!a.reached) return a;
+  double sum = 0;
+  int n = 0;
+  for (auto it = event + 1; it != ref.end() && it->first <= t_end; ++it) {
+    const double e = (interpolate(front, it->first - a.shift) - it->second) / it->second;
+    sum += e * e;
+    ++n;
+  }
+  a.rms = n ? std::sqrt(sum / n) : 0.0;
+  std::vector<std::pair<double, double>> shifted;
+  for (size_t k = 0; k < front.x.size(); ++k) shifted.emplace_back(front.x[k] + a.shift, front.y[k]);
+  a.slope = slope_over(shifted, kSlopeFrom, kSlopeTo);
+  a.slope_experiment = slope_over(ref, kSlopeFrom, kSlopeTo);
+  return a;
+}
+
 void run(DamBreak& d) {
   const double t0 = now_s();
   test::BoxCase box;
@@ -235,6 +281,8 @@ void run(DamBreak& d) {
     lethe.emplace_back(r[0], r[1]);
   d.rms_pysph = rms(pysph);
   d.rms_lethe = rms(lethe);
+  d.aligned_pysph = align_at_event(d.front, pysph, d.t_star_end);
+  d.aligned_lethe = align_at_event(d.front, lethe, d.t_star_end);
   d.leaks = sim.leaks().size();
   d.steps = sim.step_count();
   d.wall_seconds = now_s() - t0;

@@ -34,6 +34,20 @@ struct StillWater {
 };
 void run(StillWater& s);
 
+/// The simulated front aligned with an experiment at one event (issue 16): shifted in time so
+/// that it reaches the experiment's first point above Z/a = 1.2 at that point's T; then the
+/// relative RMS of Z/a over the experiment's later points up to T = t_end, and the front's speed
+/// dZ/dT (least squares over 1.5 <= T <= 3) beside the experiment's over the same window.
+struct FrontAlignment {
+  double event_T = 0, event_z = 0;  ///< the experiment's point the fronts meet at
+  double shift = 0;                 ///< dT added to the simulated T (positive: it ran ahead)
+  double rms = 0;                   ///< after the shift, over the later points
+  double slope = 0, slope_experiment = 0;
+  bool reached = false;             ///< whether the simulated front reached event_z at all
+};
+FrontAlignment align_at_event(const Curve& front, const std::vector<std::pair<double, double>>& experiment,
+                              double t_end);
+
 struct DamBreak {
   int dimension = 2;
   double a = 0.05715;           ///< column width, m (Martin & Moyce 2.25 in); height 2a
@@ -43,6 +57,7 @@ struct DamBreak {
   std::string refdata;          ///< folder data/refdata (the repository's copy)
   Curve front;                  ///< x: T, y: Z/a
   double rms_pysph = 0, rms_lethe = 0;  ///< relative RMS of Z/a against each digitisation, T <= t_star_end
+  FrontAlignment aligned_pysph, aligned_lethe;  ///< the same after the alignment at one event
   size_t leaks = 0;
   long long steps = 0;
   double wall_seconds = 0;

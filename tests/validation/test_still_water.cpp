@@ -60,11 +60,46 @@ TEST(DamBreak, MartinMoyceFront2D) {
   d.dx = d.a / 16;
   d.refdata = LADLE_REFDATA;
   run(d);
-  // Target 5 % (issue 3) is not met: the simulated surge runs ahead of the experiment from
-  // T = 0.6 on (docs/validation.md). This bound catches regressions from today's 11 % / 9 %.
+  // Unshifted, the target 5 % (issue 3) is not met: the simulated surge runs ahead of the
+  // experiment from T = 0.6 on (docs/validation.md). This bound catches regressions from 11 % / 9 %.
   EXPECT_LT(d.rms_pysph, 0.12);
   EXPECT_LT(d.rms_lethe, 0.10);
   EXPECT_EQ(d.leaks, 0u);
+  for (const FrontAlignment* a : {&d.aligned_pysph, &d.aligned_lethe})
+    std::printf("aligned at (T %.3f, Z/a %.3f): shift %.3f, RMS %.4f, slope %.3f against %.3f\n", a->event_T,
+                a->event_z, a->shift, a->rms, a->slope, a->slope_experiment);
+  ASSERT_TRUE(d.aligned_pysph.reached && d.aligned_lethe.reached);
+  EXPECT_GT(d.aligned_pysph.shift, 0) << "the simulated front runs ahead of the experiment";
+  // Issue 16's target after the alignment at one event (3.6 % and 2.9 % here on 2026-12-17), and
+  // the front's speed over 1.5 <= T <= 3 within 10 % of each experiment's (+2 %, -2 %).
+  for (const FrontAlignment* a : {&d.aligned_pysph, &d.aligned_lethe}) {
+    EXPECT_LT(a->rms, 0.05);
+    EXPECT_NEAR(a->slope / a->slope_experiment, 1.0, 0.10);
+  }
+}
+
+// The alignment at one event, on made-up fronts: a front that is the experiment late by 0.1
+// meets it after the shift; one that runs 20 % faster after the event does not, and its slope says so.
+TEST(DamBreak, AlignmentAtOneEventShiftsAndThenJudgesTheSpeed) {
+  const std::vector<std::pair<double, double>> experiment = {{0.4, 1.1},  {0.8, 1.25}, {1.5, 1.95}, {2.0, 2.45},
+                                                             {2.5, 2.95}, {3.0, 3.45}, {3.5, 3.95}};
+  auto linear = [](double t) { return t < 0.8 ? 1.1 + (t - 0.4) * 0.375 : 1.25 + (t - 0.8); };
+  Curve late, fast;
+  for (double t = 0; t <= 4.0; t += 0.01) {
+    late.x.push_back(t);
+    late.y.push_back(linear(std::max(0.0, t - 0.1)));
+    fast.x.push_back(t);
+    fast.y.push_back(t < 0.8 ? linear(t) : 1.25 + 1.2 * (t - 0.8));
+  }
+  const FrontAlignment a = align_at_event(late, experiment, 3.0);
+  EXPECT_DOUBLE_EQ(a.event_T, 0.8);
+  EXPECT_NEAR(a.shift, -0.1, 1e-3);
+  EXPECT_LT(a.rms, 0.01);
+  EXPECT_NEAR(a.slope, a.slope_experiment, 1e-3);
+  const FrontAlignment b = align_at_event(fast, experiment, 3.0);
+  EXPECT_NEAR(b.shift, 0.0, 1e-3);
+  EXPECT_GT(b.rms, 0.05);
+  EXPECT_NEAR(b.slope / b.slope_experiment, 1.2, 1e-3);
 }
 
 TEST(Poiseuille, StartUpAndSteadyProfile) {

@@ -65,27 +65,28 @@ int main(int argc, char** argv) {
                 {"leaks", w.leaks}, {"steps", w.steps}, {"wall_seconds", w.wall_seconds}};
       write_curves(out / (key + ".csv"), "z_m,p_sim_Pa,z_m,p_exact_Pa", {&w.pressure_profile, &w.exact_profile});
     }
-    DamBreak d;
-    d.refdata = refdata;
-    d.wall = wall;
-    d.dx = d.a / (quick ? 16 : 40);
-    run(d);
-    std::fprintf(stderr, "dam break 2D %s: RMS vs PySPH %.4f, vs Lethe %.4f, leaks %zu (%.0f s)\n", wn.c_str(),
-                 d.rms_pysph, d.rms_lethe, d.leaks, d.wall_seconds);
-    j["dam_break_2d_" + wn] = {{"dx", d.dx}, {"rms_pysph", d.rms_pysph}, {"rms_lethe", d.rms_lethe}, {"leaks", d.leaks},
-                               {"steps", d.steps}, {"wall_seconds", d.wall_seconds}};
-    write_curves(out / ("dam_break_2d_" + wn + ".csv"), "T,Z_over_a", {&d.front});
-    DamBreak d3;
-    d3.refdata = refdata;
-    d3.wall = wall;
-    d3.dimension = 3;
-    d3.dx = d3.a / (quick ? 8 : 16);
-    run(d3);
-    std::fprintf(stderr, "dam break 3D %s: RMS vs PySPH %.4f, vs Lethe %.4f, leaks %zu (%.0f s)\n", wn.c_str(),
-                 d3.rms_pysph, d3.rms_lethe, d3.leaks, d3.wall_seconds);
-    j["dam_break_3d_" + wn] = {{"dx", d3.dx}, {"rms_pysph", d3.rms_pysph}, {"rms_lethe", d3.rms_lethe},
-                               {"leaks", d3.leaks}, {"steps", d3.steps}, {"wall_seconds", d3.wall_seconds}};
-    write_curves(out / ("dam_break_3d_" + wn + ".csv"), "T,Z_over_a", {&d3.front});
+    for (int dim : {2, 3}) {
+      DamBreak d;
+      d.refdata = refdata;
+      d.wall = wall;
+      d.dimension = dim;
+      d.dx = d.a / (dim == 2 ? (quick ? 16 : 40) : (quick ? 8 : 16));
+      run(d);
+      std::fprintf(stderr,
+                   "dam break %dD %s: RMS vs PySPH %.4f, vs Lethe %.4f; aligned at one event %.4f, %.4f; leaks %zu "
+                   "(%.0f s)\n",
+                   dim, wn.c_str(), d.rms_pysph, d.rms_lethe, d.aligned_pysph.rms, d.aligned_lethe.rms, d.leaks,
+                   d.wall_seconds);
+      auto aligned = [](const FrontAlignment& a) {
+        return nlohmann::json{{"event_T", a.event_T}, {"event_z", a.event_z}, {"shift", a.shift}, {"rms", a.rms},
+                              {"slope", a.slope},     {"slope_experiment", a.slope_experiment}, {"reached", a.reached}};
+      };
+      const std::string key = "dam_break_" + std::to_string(dim) + "d_" + wn;
+      j[key] = {{"dx", d.dx}, {"rms_pysph", d.rms_pysph}, {"rms_lethe", d.rms_lethe},
+                {"aligned_pysph", aligned(d.aligned_pysph)}, {"aligned_lethe", aligned(d.aligned_lethe)},
+                {"leaks", d.leaks}, {"steps", d.steps}, {"wall_seconds", d.wall_seconds}};
+      write_curves(out / (key + ".csv"), "T,Z_over_a", {&d.front});
+    }
     Lobovsky l;
     l.refdata = refdata;
     l.wall = wall;
