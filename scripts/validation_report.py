@@ -7,7 +7,6 @@ import datetime
 import json
 import math
 import os
-import subprocess
 import sys
 
 import matplotlib
@@ -58,34 +57,40 @@ def save_figure(figs, name):
     return f"![{name.replace('_', ' ')}](validation/{name}.png)"
 
 
-def run_date():
-    return datetime.date.today().isoformat()
+def run_date(out):
+    """The day ladle-validate wrote its results."""
+    stamp = os.path.getmtime(os.path.join(out, "validation.json"))
+    return datetime.datetime.fromtimestamp(stamp, datetime.timezone.utc).date().isoformat()
 
 
-def run_commit():
-    """The checkout's commit, marked when the tree differs from it; "unknown" outside git."""
-    here = os.path.dirname(os.path.abspath(__file__))
+def run_commit(out):
+    """The commit ladle-validate ran from: scripts/validate writes it to OUT_DIR/run_commit.txt
+    before the runs (marked when the sources differed from it); "unknown" without that file."""
     try:
-        rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True, text=True,
-                             check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
+        with open(os.path.join(out, "run_commit.txt")) as f:
+            return f.read().strip() or "unknown"
+    except OSError:
         return "unknown"
-    return rev + (" with uncommitted changes" if dirty else "")
 
 
 def aligned_summary(v, to_ms):
     """One paragraph from the aligned figures of the four dam-break runs."""
-    runs = [v[f"dam_break_{d}d_{w}"] for d in (2, 3) for w in ("free_slip", "no_slip")]
-    al = [r[k] for r in runs for k in ("aligned_pysph", "aligned_lethe")]
+    named = [(f"{d}D {w} against {'PySPH' if k == 'aligned_pysph' else 'Lethe'}", v[f"dam_break_{d}d_{w}"][k])
+             for d in (2, 3) for w in ("free_slip", "no_slip") for k in ("aligned_pysph", "aligned_lethe")]
+    al = [a for _, a in named]
     rms = [100 * a["rms"] for a in al]
-    ratio = [a["slope"] / a["slope_experiment"] for a in al if a["slope_experiment"] > 0]
+    ratio = [(a["slope"] / a["slope_experiment"], name) for name, a in named if a["slope_experiment"] > 0]
     shift = [a["shift"] * to_ms for a in al]
-    return (f"After the alignment the RMS over the later points is {min(rms):.1f} % to {max(rms):.1f} %, and the "
-            f"front's speed over 1.5 <= T <= 3 is {min(ratio):.2f} to {max(ratio):.2f} times the experiments'. "
+    text = (f"After the alignment the RMS over the later points is {min(rms):.1f} % to {max(rms):.1f} %, and the "
+            f"front's speed over 1.5 <= T <= 3 is {min(ratio)[0]:.3f} to {max(ratio)[0]:.3f} times the experiments'. "
             f"The shifts are {min(shift):.1f} to {max(shift):.1f} ms: the simulated front reaches Z/a = 1.2 that much "
             "before the experiment's, the lag a release that takes a finite time gives (below).")
+    slowest, fastest = min(ratio), max(ratio)
+    for r, name in (slowest, fastest):
+        if abs(r - 1) > 0.08:
+            text += (f" **Narrow:** {name}, the front's speed is {r:.3f} times the experiment's, inside the 10 % "
+                     "bound by less than 2 points (the no-slip fronts run slower than Lethe's digitisation).")
+    return text
 
 
 def verdict(ok):
@@ -116,7 +121,7 @@ def main():
                "of solver time on this machine, see Cost at the end); the dx column says which resolution. The",
                "GoogleTests of `scripts/test` run the same scenarios at the coarser CI resolutions of `--quick`.", ""]
 
-    md += [f"Sections 1 to 4: run on {run_date()} at commit {run_commit()}.", ""]
+    md += [f"Sections 1 to 4: run on {run_date(out)} at commit {run_commit(out)}.", ""]
 
     md += ["## 1. Still water in a tank", "",
            "Target: time-averaged pressure within 2 % of rho g (H - z) in every depth bin below the top 3 dx;",
@@ -327,6 +332,10 @@ def main():
            '  it saw.',
            '- The composite wall held on these impacts: the deepest contact crossed the surface by under',
            "  1 % of dx, against the guard's leak limit of dx. So no change of the wall was made.",
+           "- The 3D casting (`data/cases/casting-3d.toml`, dx = 3 mm, its set c0 = 40 m/s; auto would",
+           "  choose 17.3 m/s), where the sprue's stream lands: to t = 0.806 s of its 0.963 s fill (stopped",
+           "  there to leave the machine to the other runs; 43 559 steps), 3 862 wall contacts, the deepest",
+           "  20.7 µm (0.0069 dx), 0 leaks. The whole fill made 6 699 contacts in the run that measured the air\x27s cost (commit a38d4ff).",
            "- The obstacle case is a robustness check, not a validation against MARIN's gauges (their data",
            '  are not in `data/refdata/`).', ""]
 
