@@ -336,6 +336,9 @@ def main():
            "  choose 17.3 m/s), where the sprue's stream lands: to t = 0.806 s of its 0.963 s fill (stopped",
            "  there to leave the machine to the other runs; 43 559 steps), 3 862 wall contacts, the deepest",
            "  20.7 µm (0.0069 dx), 0 leaks. The whole fill made 6 699 contacts in the run that measured the air\x27s cost (commit a38d4ff).",
+           "  Its fastest particle reached 3.72 m/s (log.csv), 2.15 times the rule's 1.73 m/s (the gate's",
+           "  1 m/s and a 0.1 m fall): the splash where the stream lands outruns the energy bound, so",
+           "  \"auto\" would leave Mach 0.21 there. The casting keeps its 40 m/s.",
            "- The obstacle case is a robustness check, not a validation against MARIN's gauges (their data",
            '  are not in `data/refdata/`).', ""]
 
