@@ -109,10 +109,23 @@ def still_start_prose(v):
     if broken:
         text += ["**In 3D the relaxed packing is worse than the lattice** ("
                  + ", ".join(k.replace("still_water_", "") for k in broken) + " end above 1 % of sqrt(gH),",
-                 "the verdict's limit): a particle moves that fast through the whole window. Found in this",
-                 "run and not explained yet. In 3D the shift takes the particles most of the way back to",
-                 "the lattice (a mean distance from the site of 0.025 dx after a jitter of up to 0.2 dx in",
-                 "the unit test's tank), so the packing is a lattice with some particles off their sites."]
+                 "the verdict's limit). **Why** (an experiment, 2026-12-18, the solver of commit 39e6617",
+                 "with the jitter and the sweeps as variables, 3D free slip, dx = 4 mm): in 3D the simple",
+                 "cubic lattice is the stillest start there is, and the window's speed grows with the",
+                 "disorder a start leaves. The largest speed in the window: the lattice 0.43 %; jittered",
+                 "by up to 0.05 dx, then relaxed, 0.96 %; jittered by 0.2 dx (the option), then relaxed,",
+                 "3.20 %; jittered by 0.2 dx and not relaxed, 4.69 %. The shift drives grad C down about a",
+                 "hundredfold but leaves the particles off their sites (the nearest neighbour at 0.944 dx",
+                 "in the median after the 0.2 dx jitter and the relaxation, 0.985 dx after 0.05 dx, 1 dx on",
+                 "the lattice), and a packing whose colour gradient vanishes is not one whose SPH pressure",
+                 "forces balance: the fastest particles are a slow circulation through the lower middle",
+                 "of the tank (one particle travels 24 mm, 6 dx, in 0.6 s), which speeds up through the",
+                 "window (1.0 % of sqrt(gH) at 0.41 s, 2.8 % at 0.59 s). So the 3D lattice's pass rests on",
+                 "the symmetry of a perfect lattice in a box, which a filling mold never has; and in 2D,",
+                 "where the square lattice rearranges by itself, the relaxed packing helps. What a still",
+                 "start from a disordered packing needs is a packing in which the SPH forces themselves",
+                 "balance; the damped start above, which is such a relaxation, was tried in 2D at CI size",
+                 "only, where it did not help, and not in 3D."]
     text += ["The lattice stays the default; a still start is open."]
     return text + [""]
 

@@ -89,3 +89,27 @@ TEST(RelaxedStart, SamePackingOnOneAndTwoThreads) {
   for (size_t i = 0; i < one.fluid().size(); ++i) ASSERT_EQ(one.fluid().x[i], two.fluid().x[i]) << i;
   EXPECT_EQ(one.relaxed_start().sweeps, two.relaxed_start().sweeps);
 }
+
+// A run resumed from a checkpoint takes its packing from the checkpoint: the relaxation is not
+// run again (it would be thrown away by read_state), and the run goes on bit for bit.
+TEST(RelaxedStart, ResumeTakesThePackingFromTheCheckpoint) {
+  Tank t = half_full_tank(2, InitialPacking::Relaxed);
+  Simulation first(t.settings, t.mesh, &t.cavity);
+  ASSERT_GT(first.relaxed_start().particles, 0u);
+  for (int k = 0; k < 20; ++k) first.step();
+  StateWriter saved;
+  first.write_state(saved);
+  for (int k = 0; k < 20; ++k) first.step();
+
+  Simulation resumed(t.settings, t.mesh, &t.cavity, StartFrom::Checkpoint);
+  EXPECT_EQ(resumed.relaxed_start().particles, 0u);
+  EXPECT_EQ(resumed.relaxed_start().sweeps, 0);
+  StateReader in(saved.bytes());
+  resumed.read_state(in);
+  EXPECT_TRUE(in.at_end());
+  for (int k = 0; k < 20; ++k) resumed.step();
+  EXPECT_EQ(resumed.step_count(), first.step_count());
+  EXPECT_TRUE(resumed.fluid().x == first.fluid().x) << "positions differ after the restart";
+  EXPECT_TRUE(resumed.fluid().v == first.fluid().v);
+  EXPECT_TRUE(resumed.fluid().rho == first.fluid().rho);
+}

@@ -186,7 +186,8 @@ SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
   sound_speed_auto_ = settings.sound_speed == kAutoValue;
   expected_speed_ = settings.resolve_sound_speed(mesh, mesh_file.string());
   config_.sound_speed = settings.sound_speed;
-  sim_ = std::make_unique<Simulation>(settings, mesh, cavity_ ? &*cavity_ : nullptr);
+  sim_ = std::make_unique<Simulation>(settings, mesh, cavity_ ? &*cavity_ : nullptr,
+                                      options.resume ? StartFrom::Checkpoint : StartFrom::Mesh);
   fingerprint_ = case_fingerprint(config_);
 }
 

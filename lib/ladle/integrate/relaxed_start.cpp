@@ -11,6 +11,7 @@
 #include "ladle/kernels/cubic_spline.hpp"
 #include "ladle/kernels/wendland_c2.hpp"
 #include "ladle/neighbors/cell_grid.hpp"
+#include "ladle/physics/particle_shifting.hpp"
 
 namespace ladle {
 namespace {
@@ -77,25 +78,6 @@ std::vector<Vec3> fixed_points(const Domain& dm, const Lattice& lattice, double 
   return fixed;
 }
 
-/// sum_j V grad_i W_ij over the fluid (but i) and the fixed points.
-template <class Kernel>
-Vec3 colour_gradient(size_t i, const std::vector<Vec3>& x, const CellGrid& fluid_grid, const std::vector<Vec3>& fixed,
-                     const CellGrid& fixed_grid, const Kernel& kernel, double volume) {
-  const double support2 = kernel.support() * kernel.support();
-  Vec3 g = Vec3::Zero();
-  auto add = [&](const Vec3& xj) {
-    const Vec3 d = x[i] - xj;
-    const double r2 = d.squaredNorm();
-    if (r2 >= support2 || r2 == 0.0) return;
-    g += volume * kernel.grad_factor(std::sqrt(r2)) * d;
-  };
-  fluid_grid.for_each_candidate(x[i], [&](std::uint32_t j) {
-    if (j != i) add(x[j]);
-  });
-  fixed_grid.for_each_candidate(x[i], [&](std::uint32_t j) { add(fixed[j]); });
-  return g;
-}
-
 template <class Kernel>
 RelaxedStart relax(Domain& dm, const WallGuard& guard, const Kernel& kernel) {
   const SolverSettings& s = dm.settings;
@@ -125,7 +107,12 @@ RelaxedStart relax(Domain& dm, const WallGuard& guard, const Kernel& kernel) {
     fluid_grid.build(x);
 #pragma omp parallel for schedule(static)
     for (size_t i = 0; i < n; ++i) {
-      const Vec3 g = colour_gradient(i, x, fluid_grid, fixed, fixed_grid, kernel, volume);
+      // grad C over the fluid (but i) and the fixed points (physics/particle_shifting.hpp).
+      const ShiftSource sources[2] = {{&fluid_grid, x.data(), nullptr, volume, fluid_grid.order().data()},
+                                      {&fixed_grid, fixed.data(), nullptr, volume, fixed_grid.order().data()}};
+      Vec3 g;
+      Real divergence;
+      colour_gradient(kernel, x[i], i, sources, g, divergence);
       residual[i] = g.norm() * s.h;
       Vec3 dr = -d * g;
       if (dr.norm() > kMaxStep * s.dx) dr *= kMaxStep * s.dx / dr.norm();

@@ -30,10 +30,11 @@ std::optional<AirModel> air_model(const SolverSettings& s, const ImageGrid* cavi
 }
 }  // namespace
 
-Simulation::Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity)
+Simulation::Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity,
+                       StartFrom start)
     : domain_(settings, mesh),
       guard_(guard_geometry(domain_), distance_image(cavity)),
-      relaxed_(relax_fluid_blocks(domain_, guard_)),
+      relaxed_(start == StartFrom::Mesh ? relax_fluid_blocks(domain_, guard_) : RelaxedStart{}),
       air_(air_model(domain_.settings, cavity)),
       stepper_(make_stepper(domain_, guard_, ranks_, air_ ? &*air_ : nullptr)) {}
 

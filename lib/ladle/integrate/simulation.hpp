@@ -23,12 +23,18 @@ namespace ladle {
 /// there is no image or no such field.
 std::optional<DistanceImage> distance_image(const ImageGrid* cavity);
 
+/// Where a run's fluid comes from: the mesh's blocks (a fresh start, relaxed when the case asks
+/// for it), or a checkpoint that read_state will load (no relaxation: the checkpoint holds the
+/// packing the run started from).
+enum class StartFrom { Mesh, Checkpoint };
+
 class Simulation {
  public:
   /// `mesh` holds the particles written by ladle-mesh (fields of geometry/mesher.hpp).
   /// `cavity` (optional) carries `signed_distance` for the wall guard; without it only the
   /// domain box is checked.
-  Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity = nullptr);
+  Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity = nullptr,
+             StartFrom start = StartFrom::Mesh);
 
   /// Advances one step; `dt_cap` bounds the step (to land on output times).
   void step(Real dt_cap = 1e300) { stepper_->step(domain_, dt_cap); }
@@ -37,7 +43,7 @@ class Simulation {
   Domain& domain() { return domain_; }
   const WallGuard& wall_guard() const { return guard_; }
   /// What the relaxation of the initial fluid blocks did (integrate/relaxed_start.hpp); all
-  /// zero where the lattice was kept or there were no blocks.
+  /// zero where the lattice was kept, there were no blocks, or the run starts from a checkpoint.
   const RelaxedStart& relaxed_start() const { return relaxed_; }
   /// The rate loop chosen for the settings (Stepper::rate_loop).
   std::string_view rate_loop() const { return stepper_->rate_loop(); }

@@ -153,8 +153,9 @@ std::vector<CaseKey> material_keys() {
        .choices = {{"relaxed", long(InitialPacking::Relaxed)}, {"lattice", long(InitialPacking::Lattice)}},
        .meaning = "where the `[[fluid_block]]` particles start: `lattice` (the mesher's square lattice) or "
                   "`relaxed` (the lattice jittered, then shifted before the first step until the colour function's "
-                  "gradient vanishes; its cost is printed). It does not give a still start, and in 3D it is worse than "
-                  "the lattice: see docs/validation.md section 1",
+                  "gradient vanishes; its cost is printed; `--resume` takes the packing from the checkpoint). It does not "
+                  "give a still start, and in 3D it is worse than the lattice (a still tank's speed grows with the "
+                  "disorder a start leaves): see docs/validation.md section 1",
        .bind = member<&CaseConfig::initial_packing>()},
       {.section = "wall", .name = "condition", .type = T::Choice,
        .choices = {{"free_slip", long(WallCondition::FreeSlip)}, {"no_slip", long(WallCondition::NoSlip)}},

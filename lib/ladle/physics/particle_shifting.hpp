@@ -30,13 +30,15 @@ struct ShiftingParameters {
   static constexpr Real surface_divergence(int dimension) { return dimension == 2 ? 1.5 : 2.4; }
 };
 
-/// A neighbour set for the colour gradient: positions in `grid`'s order (identity), and each
-/// particle's volume (or `uniform_volume` where `volume` is null).
+/// A neighbour set for the colour gradient: positions binned by `grid`, and each particle's
+/// volume (or `uniform_volume` where `volume` is null). `order` is the grid's order() where the
+/// positions are not sorted by it (the start-up relaxation's), null where they are (the step's).
 struct ShiftSource {
   const CellGrid* grid = nullptr;
   const Vec3* x = nullptr;
   const Real* volume = nullptr;
   Real uniform_volume = 0.0;
+  const std::uint32_t* order = nullptr;
 };
 
 /// grad C_i and div r_i of particle i at x_i (skips j == self in the first source).
@@ -50,7 +52,8 @@ void colour_gradient(const Kernel& kernel, const Vec3& xi, size_t self, const Sh
     const ShiftSource& src = sources[s];
     if (!src.grid) continue;
     src.grid->for_each_stencil_range(xi, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t j = b; j < e; ++j) {
+      for (std::uint32_t k = b; k < e; ++k) {
+        const std::uint32_t j = src.order ? src.order[k] : k;
         if (s == 0 && j == self) continue;
         Vec3 d = xi - src.x[j];
         src.grid->wrap_displacement(d);
