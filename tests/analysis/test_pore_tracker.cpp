@@ -43,9 +43,10 @@ TEST(PoreTracker, BirthMergeSplitClosure) {
   EXPECT_TRUE(has_event(t, PoreEventKind::Birth, 1));
   EXPECT_TRUE(has_event(t, PoreEventKind::Birth, 2));
 
-  // t1: a bridge joins them: the larger (A) keeps its id, B is merged.
+  // t1: a bridge 3 dx wide joins them (a thinner one would not: find_air_regions opens the dry
+  // cells by dx): the larger (A) keeps its id, B is merged.
   auto w1 = w0;
-  test::paint(s.m, w1, 12, 19, 8, 9, 0);
+  test::paint(s.m, w1, 12, 19, 5, 10, 0);
   auto a1 = s.air(w1);
   auto ids1 = t.update(0.1, a1);
   EXPECT_EQ(a1.count(AirKind::Pore), 1);
@@ -89,7 +90,7 @@ TEST(PoreTracker, BirthMergeSplitClosure) {
   EXPECT_EQ(t.open_ids(), std::vector<int>{A});
   const TrackedPore* pa = t.find(A);
   EXPECT_EQ(pa->history.size(), 5u);
-  EXPECT_NEAR(pa->max_volume, (100 + 36 + 16) * 0.25e-6, 1e-15);
+  EXPECT_NEAR(pa->max_volume, (100 + 36 + 48) * 0.25e-6, 1e-15);
   EXPECT_NEAR(pa->last().region.volume, 64 * 0.25e-6, 1e-15);
 }
 
@@ -97,12 +98,12 @@ TEST(PoreTracker, MergeOfThreeKeepsTheLargest) {
   Script s;
   PoreTracker t(2);
   auto w0 = s.full();
-  test::paint(s.m, w0, 2, 5, 5, 8, 0);     // 16 cells, id 1
+  test::paint(s.m, w0, 2, 6, 5, 9, 0);     // 25 cells, id 1
   test::paint(s.m, w0, 10, 19, 5, 12, 0);  // 80 cells, id 2
-  test::paint(s.m, w0, 25, 29, 5, 9, 0);   // 25 cells, id 3
+  test::paint(s.m, w0, 24, 29, 5, 10, 0);  // 36 cells, id 3
   t.update(0, s.air(w0));
   auto w1 = w0;
-  test::paint(s.m, w1, 2, 29, 6, 7, 0);
+  test::paint(s.m, w1, 2, 29, 5, 9, 0);  // a bridge 2.5 dx wide
   auto a1 = s.air(w1);
   auto ids1 = t.update(1, a1);
   EXPECT_EQ(s.id_at(a1, ids1, 3, 6), 2);

@@ -51,12 +51,52 @@ TEST(Pores, TwoEnclosedOneVentedOneBelowResolution) {
   EXPECT_NEAR(air.volume(AirKind::Pore), 61 * kCell * kCell, 1e-15);
 }
 
-TEST(Pores, WithoutVentsTheTopAirIsAPore) {
+TEST(Pores, WithoutVentsTheAirOfAClosedMoldIsAPoreAndAnOpenBorderVents) {
   CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.02, 0.02, 0), kCell, 2);
   std::vector<std::uint8_t> wet(size_t(m.n_cells()), 1);
   test::paint(m, wet, 0, 39, 30, 39, 0);
-  AirRegions air = find_air_regions(m, wet, {}, kDx);
-  EXPECT_EQ(air.count(AirKind::Pore), 1);
+  // The cavity reaches the grid's border, which is open to the atmosphere, as in the solver.
+  AirRegions open = find_air_regions(m, wet, {}, kDx);
+  EXPECT_EQ(open.count(AirKind::Pore), 0);
+  EXPECT_EQ(open.count(AirKind::Vented), 1);
+  // A mold wall of one cell all round closes it.
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i)
+      if (i == 0 || j == 0 || i == 39 || j == 39) m.inside[size_t(m.index(i, j, 0))] = 0;
+  AirRegions closed = find_air_regions(m, wet, {}, kDx);
+  EXPECT_EQ(closed.count(AirKind::Pore), 1);
+  EXPECT_EQ(closed.count(AirKind::Vented), 0);
+}
+
+// The colour reads a liquid film of one or two particles as broken: a channel of dry cells
+// about dx wide joins no regions (the solver's bubbles are split so too), a wider one does.
+// Every dry cell still belongs to a region.
+TEST(Pores, AFilmOfDryCellsJoinsNoRegions) {
+  CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.02, 0.02, 0), kCell, 2);
+  std::vector<Box> vents = {{Vec3(0, 0.0198, -1), Vec3(0.02, 0.021, 1)}};
+  for (int width : {2, 3, 6}) {
+    std::vector<std::uint8_t> wet(size_t(m.n_cells()), 1);
+    test::paint(m, wet, 5, 14, 5, 14, 0);                  // a pore of 10 x 10 cells
+    test::paint(m, wet, 0, 39, 32, 39, 0);                 // the vented air above
+    test::paint(m, wet, 9, 8 + width, 15, 31, 0);          // a channel between them
+    AirRegions air = find_air_regions(m, wet, vents, kDx);
+    const bool joined = width >= 5;  // the opening's box is 2 radius + 1 = 5 cells
+    EXPECT_EQ(air.count(AirKind::Pore), joined ? 0 : 1) << "channel " << width << " cells";
+    EXPECT_EQ(air.count(AirKind::Vented), 1) << "channel " << width << " cells";
+    Index dry = 0, labelled = 0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      dry += !wet[size_t(c)];
+      labelled += air.label[size_t(c)] >= 0;
+    }
+    EXPECT_EQ(labelled, dry);
+    if (!joined) {
+      // The pore keeps its block and the half of the channel nearer to it.
+      const AirRegion& pore = air.regions[size_t(air.label[size_t(m.index(7, 7, 0))])];
+      EXPECT_EQ(pore.kind, AirKind::Pore);
+      EXPECT_GE(pore.cells, 100 + 6 * width);
+      EXPECT_LE(pore.cells, 100 + 11 * width);
+    }
+  }
 }
 
 TEST(Pores, ThreeDimensionalResolutionLimit) {

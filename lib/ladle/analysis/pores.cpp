@@ -32,32 +32,36 @@ Real AirRegions::volume(AirKind k) const {
 AirRegions find_air_regions(const CavityMask& mask, const std::vector<std::uint8_t>& wet,
                             const std::vector<Box>& vents, Real dx) {
   AirRegions out;
-  const std::vector<std::uint8_t> dry = dry_cells(mask, wet);
-  int count = 0;
-  out.label = label_components(mask, dry, &count);
-  auto regions = measure_regions(mask, out.label, count);
-  // Vented: some cell of the component lies within half a cell of a vent box (so a vent box
-  // drawn in the mold just beyond the cavity wall still catches the air against that wall).
-  std::vector<std::uint8_t> vented(size_t(count), 0);
+  // The solver's split (voids/regions.hpp): a film or neck of dry cells thinner than about 2 dx,
+  // which is a liquid film the colour reads as broken, joins no regions.
+  const DryLabels dry = label_dry_regions(mask, dry_cells(mask, wet), film_cells(dx, mask.spacing));
+  out.label = dry.label;
+  auto regions = measure_regions(mask, out.label, dry.count);
+  // Vented, as the solver has it: a core cell on the grid's open border, or within half a cell
+  // of a vent box (so a vent box drawn in the mold just beyond the cavity wall still catches the
+  // air against that wall). Below resolution: fewer core cells than a (2 dx)^d block.
+  std::vector<std::uint8_t> vented(size_t(dry.count), 0);
+  std::vector<Index> core_cells(size_t(dry.count), 0);
   const Real tol = mask.spacing;  // cell half-width + half a cell of tolerance
   for (Index c = 0; c < mask.n_cells(); ++c) {
     const int l = out.label[size_t(c)];
-    if (l < 0 || vented[size_t(l)]) continue;
+    if (l < 0 || !dry.core[size_t(c)]) continue;
+    ++core_cells[size_t(l)];
+    if (vented[size_t(l)]) continue;
+    const auto [i, j, k] = mask.ijk(c);
+    bool open = mask.on_border(i, j, k);
     const Vec3 x = mask.centre(c);
-    for (const auto& b : vents)
-      if (near_box(x, b, tol, mask.dimension)) {
-        vented[size_t(l)] = 1;
-        break;
-      }
+    for (const auto& b : vents) open = open || near_box(x, b, tol, mask.dimension);
+    vented[size_t(l)] = open;
   }
   out.resolution_volume = std::pow(2.0 * dx, mask.dimension);
   out.min_pore_cells = Index(std::ceil(out.resolution_volume / mask.cell_volume() - 1e-9));
-  for (int l = 0; l < count; ++l) {
+  for (int l = 0; l < dry.count; ++l) {
     AirRegion a;
     static_cast<Region&>(a) = regions[size_t(l)];
-    a.kind = vented[size_t(l)] ? AirKind::Vented
-             : a.cells < out.min_pore_cells ? AirKind::BelowResolution
-                                            : AirKind::Pore;
+    a.kind = vented[size_t(l)]                              ? AirKind::Vented
+             : core_cells[size_t(l)] < out.min_pore_cells ? AirKind::BelowResolution
+                                                            : AirKind::Pore;
     out.regions.push_back(a);
   }
   return out;

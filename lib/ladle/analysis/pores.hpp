@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Air in one snapshot: face-connected components of dry cavity cells. A component touching a
-/// vent box is vented air (it escapes); otherwise it is entrapped air, a pore, unless it is
-/// smaller than a (2 dx)^d block of cells, the resolution limit of the SPH colour function
-/// ("below resolution": counted, not reported as a pore).
+/// Air in one snapshot: the regions of dry cavity cells, split as the solver splits its bubbles
+/// (voids/regions.hpp, label_dry_regions: the face-connected components of the dry cells opened
+/// by dx, each with the dry cells of its films and necks that it reaches first). A region whose
+/// core touches a vent box or the grid's open border is vented air (it escapes); otherwise it is
+/// entrapped air, a pore, unless its core is smaller than a (2 dx)^d block of cells, the
+/// resolution limit of the SPH colour function ("below resolution": counted, not reported as a
+/// pore). A region's size counts all its dry cells.
 #include <cstdint>
 #include <vector>
 

@@ -120,4 +120,41 @@ std::vector<std::uint8_t> open_dry_cells(const CavityMask& mask, const std::vect
   return opened;
 }
 
+DryLabels label_dry_regions(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius) {
+  DryLabels out;
+  out.core = open_dry_cells(mask, dry, radius);
+  out.label = label_components(mask, out.core, &out.cores);
+  std::vector<Index> front;
+  for (Index c = 0; c < mask.n_cells(); ++c)
+    if (out.label[size_t(c)] >= 0) front.push_back(c);
+  const int nx = mask.cells[0], ny = mask.cells[1], nz = mask.cells[2];
+  std::vector<Index> next;
+  while (!front.empty()) {
+    next.clear();
+    for (Index c : front) {
+      const auto [i, j, k] = mask.ijk(c);
+      auto visit = [&](int a, int b, int e) {
+        if (a < 0 || b < 0 || e < 0 || a >= nx || b >= ny || e >= nz) return;
+        const Index m = mask.index(a, b, e);
+        if (!dry[size_t(m)] || out.label[size_t(m)] >= 0) return;
+        out.label[size_t(m)] = out.label[size_t(c)];
+        next.push_back(m);
+      };
+      visit(i - 1, j, k), visit(i + 1, j, k), visit(i, j - 1, k), visit(i, j + 1, k);
+      if (nz > 1) visit(i, j, k - 1), visit(i, j, k + 1);
+    }
+    std::sort(next.begin(), next.end());
+    front.swap(next);
+  }
+  // The rest: dry cells with no core within reach, regions of their own.
+  std::vector<std::uint8_t> rest(dry.size(), 0);
+  for (size_t c = 0; c < dry.size(); ++c) rest[c] = dry[c] && out.label[c] < 0;
+  int more = 0;
+  const std::vector<int> extra = label_components(mask, rest, &more);
+  for (size_t c = 0; c < dry.size(); ++c)
+    if (extra[c] >= 0) out.label[c] = out.cores + extra[c];
+  out.count = out.cores + more;
+  return out;
+}
+
 }  // namespace ladle

@@ -38,8 +38,22 @@ std::vector<std::uint8_t> dry_cells(const CavityMask& mask, const std::vector<st
 /// 2 radius + 1 cells go. The colour function reads a liquid film of one or two particles as a
 /// broken one, so the dry cells seem to run through it; air does not get through it. The
 /// solver's bubbles are the regions of the opened cells (radius = dx in cells: films and necks
-/// thinner than about 2 dx do not join regions); ladle-post's pores are not opened yet.
+/// thinner than about 2 dx do not join regions), and so are ladle-post's pores (label_dry_regions).
 std::vector<std::uint8_t> open_dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius);
+
+/// The dry cells split into regions as the solver's bubbles split them: the cores are the
+/// components of the opened dry cells (open_dry_cells, `radius`), numbered as label_components
+/// numbers them, and every other dry cell joins the core it reaches first through dry cells
+/// (breadth-first from all cores at once, a layer at a time, cells in index order), so that a
+/// film or neck splits between the regions on its two sides. Dry cells that reach no core form
+/// regions of their own, numbered after the cores.
+struct DryLabels {
+  std::vector<int> label;          ///< per cell: the region, -1 where not dry
+  std::vector<std::uint8_t> core;  ///< per cell: dry and kept by the opening
+  int count = 0;                   ///< regions
+  int cores = 0;                   ///< regions [0, cores) have a core; the rest do not
+};
+DryLabels label_dry_regions(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius);
 /// The cells within `radius` cells (a box) of a marked cell.
 std::vector<std::uint8_t> dilate_cells(const CavityMask& mask, const std::vector<std::uint8_t>& mark, int radius);
 /// open_dry_cells' radius for particle spacing dx on a grid of `spacing`: one dx.
