@@ -124,8 +124,11 @@ def still_start_prose(v):
                  "the symmetry of a perfect lattice in a box, which a filling mold never has; and in 2D,",
                  "where the square lattice rearranges by itself, the relaxed packing helps. What a still",
                  "start from a disordered packing needs is a packing in which the SPH forces themselves",
-                 "balance; the damped start above, which is such a relaxation, was tried in 2D at CI size",
-                 "only, where it did not help, and not in 3D."]
+                 "balance. A damped start is such a relaxation, and it does not get there in 0.3 s: the",
+                 "relaxed 3D tank with every velocity damped (time constant 0.02 s) until 0.3 s falls to",
+                 "0.20 % of sqrt(gH) while damped, then speeds up again as the circulation comes back,",
+                 "to a window maximum of 1.19 % and 1.04 % at the end (the same experiment; in 2D at CI",
+                 "size it did not help, above)."]
     text += ["The lattice stays the default; a still start is open."]
     return text + [""]
 
