@@ -50,8 +50,36 @@ def shifting_section(v, to_ms):
     return md
 
 
-def lobovsky_prose(lob):
-    """Section 4's paragraph, from its figures."""
+def filtered_peaks(ts, ps):
+    """The first impact's peak of sensor 2's signal after a moving average over one period of its
+    own acoustic ringing (the median spacing of the signal's maxima over the 0.4 after its first
+    rise above 0.3, the window of the raw peak), and over 0.04 t sqrt(g/H) (7 ms at H = 0.3 m).
+    Returns (period, peak over the period, peak over 0.04)."""
+    start = next((k for k, p in enumerate(ps) if p >= 0.3), None)
+    if start is None or start + 2 >= len(ps):
+        return None
+    end = start
+    while end < len(ts) and ts[end] < ts[start] + 0.4:
+        end += 1
+    maxima = [k for k in range(start + 1, min(end, len(ps) - 1)) if ps[k] > ps[k - 1] and ps[k] >= ps[k + 1]]
+    gaps = sorted(ts[b] - ts[a] for a, b in zip(maxima, maxima[1:]))
+    if not gaps:
+        return None
+    period = gaps[len(gaps) // 2]
+    step = ts[start + 1] - ts[start]
+    def peak(width):
+        n = max(1, round(width / step))
+        best = 0.0
+        for k in range(len(ps) - n):
+            centre = ts[k] + 0.5 * n * step
+            if ts[start] <= centre < ts[start] + 0.4:
+                best = max(best, sum(ps[k:k + n]) / n)
+        return best
+    return period, peak(period), peak(0.04)
+
+
+def lobovsky_prose(lob, out):
+    """Section 4's paragraph, from its figures and sensor 2's curves in `out`."""
     if not lob:
         return []
     inside = [(w, r) for w, _, r in lob if r["ref_band_low"] <= r["peak_pressure"] <= r["ref_band_high"]]
@@ -76,8 +104,32 @@ def lobovsky_prose(lob):
             "against the centre point: little, since the Shepard sum already spans 2h = 2.6 dx, more than the face.",
             "Weakly compressible SPH puts an acoustic spike on a wall hit, of the order of rho c0 times",
             "the speed of the water that stops, which the experiment's percentiles over repeats do not",
-            "show; the remedy the issue names (a pressure filter, or delta-SPH's diffusion in the",
-            "momentum equation) is not built."]
+            "show."]
+    filtered = []
+    for w, fine, r in lob:
+        name = f"lobovsky_{w}" + ("_fine" if fine else "")
+        ((ts, ps),) = columns(os.path.join(out, name + ".csv"), [(0, 1)])
+        f = filtered_peaks(ts, ps)
+        if f:
+            filtered.append((w, r, f, (ts, ps)))
+    if filtered:
+        w, r, _, (ts, ps) = filtered[0]
+        near = [p for t, p in zip(ts, ps) if abs(t - r["peak_time"]) <= 0.05]
+        text += [f"Sensor 2's signal rings after the hit: within 0.05 t sqrt(g/H) of its peak ({w}, {r['dx']*1e3:g} mm)",
+                 f"it swings between {min(near):.2f} and {max(near):.2f} about a mean of {sum(near)/len(near):.2f}, the acoustic",
+                 "ringing of the weakly compressible water (c0 = 20 sqrt(gH) here); the experiment's median",
+                 "is smooth."]
+        band = (lob[0][2]["ref_band_low"], lob[0][2]["ref_band_high"])
+        met = [(w, r) for w, r, f, _ in filtered if band[0] <= f[1] <= band[1]]
+        text += ["**A pressure filter** (computed here from the stored curves): a moving average over one",
+                 "period of the ringing (the median spacing of the signal's maxima after the first rise,",
+                 "the simulation's own time scale, not one fitted to the experiment) gives peaks of "
+                 + ", ".join(f"{f[1]:.2f} ({w}, {r['dx']*1e3:g} mm, period {f[0]:.3f})" for w, r, f, _ in filtered) + ";",
+                 "a wider one of 0.04 t sqrt(g/H) (7 ms) "
+                 + ", ".join(f"{f[2]:.2f}" for _, _, f, _ in filtered) + ", in the same order.",
+                 ("The band is met after the ringing's filter by " + ", ".join(f"{w} at {r['dx']*1e3:g} mm" for w, r in met) + "."
+                  if met else "**No run meets the band even filtered**: the spikes are not the ringing alone."),
+                 "delta-SPH's diffusion in the momentum equation, the issue's other remedy, is not built."]
     return text + [""]
 
 
@@ -408,7 +460,7 @@ def main():
         ((ts, ps),) = columns(os.path.join(out, name + ".csv"), [(0, 1)])
         plt.plot(ts, ps, "-", lw=1, label=f"SPH {wall}, dx {r['dx']*1e3:g} mm")
     plt.xlim(2.0, 3.0); plt.xlabel("t sqrt(g/H)"); plt.ylabel("p / (rho g H)"); plt.legend(fontsize=7)
-    md += ["", save_figure(figs, "lobovsky"), ""] + lobovsky_prose(lob)
+    md += ["", save_figure(figs, "lobovsky"), ""] + lobovsky_prose(lob, out)
 
     # Section 5 comes from the CI-size air tests (tests/air/), not from ladle-validate.
     md += ['## 5. Entrapped air (issue 15; CI size, tests/air/ and tests/validation/test_inverted_cup.cpp, 2026-12-17, commit a4d15e1)',
