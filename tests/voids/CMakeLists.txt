@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+ladle_test(voids SOURCES test_regions.cpp)

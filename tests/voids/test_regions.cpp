@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// The regions of dry cells (voids/regions.hpp): the opening by a box, and label_dry_regions,
+// the split that the solver's bubbles and ladle-post's pores share.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "ladle/voids/regions.hpp"
+
+using namespace ladle;
+
+namespace {
+constexpr Real kCell = 0.5e-3;
+
+void paint(const CavityMask& m, std::vector<std::uint8_t>& mark, int i0, int i1, int j0, int j1, int k0 = 0,
+           int k1 = 0) {
+  for (int k = k0; k <= k1; ++k)
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) mark[size_t(m.index(i, j, k))] = 1;
+}
+
+Index count(const std::vector<std::uint8_t>& mark) {
+  Index n = 0;
+  for (auto v : mark) n += v;
+  return n;
+}
+}  // namespace
+
+// The opening keeps blocks at least 2 radius + 1 cells wide whole, removes thinner ones, and
+// never adds a cell.
+TEST(Regions, OpeningKeepsWideBlocksAndRemovesThinOnes) {
+  const CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.02, 0.02, 0), kCell, 2);
+  std::vector<std::uint8_t> dry(size_t(m.n_cells()), 0);
+  paint(m, dry, 2, 8, 2, 8);      // 7 x 7: kept
+  paint(m, dry, 15, 18, 2, 30);   // 4 wide: gone
+  paint(m, dry, 25, 29, 10, 14);  // 5 x 5: kept
+  const std::vector<std::uint8_t> opened = open_dry_cells(m, dry, 2);
+  EXPECT_EQ(count(opened), 49 + 25);
+  for (size_t c = 0; c < dry.size(); ++c) EXPECT_LE(opened[c], dry[c]);
+  EXPECT_EQ(open_dry_cells(m, dry, 0), dry);
+}
+
+// Two rooms joined by a neck one cell wide: two regions, the neck split at its middle between
+// them (each neck cell joins the core it reaches first), every dry cell labelled.
+TEST(Regions, ANeckSplitsBetweenTheRegionsOnItsTwoSides) {
+  const CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.02, 0.01, 0), kCell, 2);
+  std::vector<std::uint8_t> dry(size_t(m.n_cells()), 0);
+  paint(m, dry, 2, 9, 4, 11);    // room A, 8 x 8
+  paint(m, dry, 30, 37, 4, 11);  // room B
+  paint(m, dry, 10, 29, 7, 7);   // the neck: 20 cells
+  const DryLabels d = label_dry_regions(m, dry, 2);
+  EXPECT_EQ(d.cores, 2);
+  EXPECT_EQ(d.count, 2);
+  EXPECT_EQ(count(d.core), 128);
+  const int a = d.label[size_t(m.index(5, 5, 0))], b = d.label[size_t(m.index(33, 5, 0))];
+  EXPECT_NE(a, b);
+  for (int i = 10; i <= 19; ++i) EXPECT_EQ(d.label[size_t(m.index(i, 7, 0))], a) << i;
+  for (int i = 20; i <= 29; ++i) EXPECT_EQ(d.label[size_t(m.index(i, 7, 0))], b) << i;
+  for (size_t c = 0; c < dry.size(); ++c) EXPECT_EQ(d.label[c] >= 0, dry[c] != 0);
+  // Without the opening the neck joins them.
+  EXPECT_EQ(label_dry_regions(m, dry, 0).count, 1);
+}
+
+// Dry cells that reach no core (a sliver by itself) are regions of their own, after the cores.
+TEST(Regions, SliversWithoutACoreComeAfterTheCores) {
+  const CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.02, 0.02, 0), kCell, 2);
+  std::vector<std::uint8_t> dry(size_t(m.n_cells()), 0);
+  paint(m, dry, 1, 2, 1, 30);     // a sliver, first in index order
+  paint(m, dry, 10, 20, 10, 20);  // a room
+  const DryLabels d = label_dry_regions(m, dry, 2);
+  EXPECT_EQ(d.cores, 1);
+  EXPECT_EQ(d.count, 2);
+  EXPECT_EQ(d.label[size_t(m.index(15, 15, 0))], 0);
+  EXPECT_EQ(d.label[size_t(m.index(1, 1, 0))], 1);
+  EXPECT_FALSE(d.core[size_t(m.index(1, 1, 0))]);
+}
+
+// In 3D a film of one cell between two blocks joins nothing; a film as thick as the box does.
+TEST(Regions, ThreeDimensionalFilm) {
+  const CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.01, 0.006, 0.006), kCell, 3);
+  for (int thick : {1, 5}) {
+    std::vector<std::uint8_t> dry(size_t(m.n_cells()), 0);
+    paint(m, dry, 1, 6, 1, 6, 1, 6);
+    paint(m, dry, 13, 18, 1, 6, 1, 6);
+    paint(m, dry, 7, 12, 1, thick, 1, 6);
+    const DryLabels d = label_dry_regions(m, dry, 2);
+    EXPECT_EQ(d.count, thick >= 5 ? 1 : 2) << "film of " << thick << " cells";
+  }
+}
