@@ -477,6 +477,8 @@ def main():
            '| the same, κ = 1 | within 1.01 %, up to 20.4 kPa | 2 % | pass |',
            "| the level in that box, at the instant the gauge passes 20 kPa | 0.28 mm (κ = 1.4) and 1.63 mm (κ = 1) below the liquid's volume sum m/ρ over the width | dx | κ = 1.4 pass; κ = 1 **fail** (0.84 mm before commit f0a4b2d); see below |",
            '| air above still water in a closed 2D tank (dx = 4 mm, c0 = 10 m/s) for 1 s | gauge within 557 Pa of p_atm (the air layer is 5 dx thin: its volume reads within 0.4 %) | below ρ g H = 981 Pa | pass |',
+           "| orifice vent, Eq. (A5), 2026-12-18: the air over still water at +1 kPa (2D, dx = 4 mm), the water held, emptying through 1 mm per metre of depth | a quarter of the gauge left at half Bernoulli's emptying time: 249.6 Pa against 250.0 | 1 % | pass |",
+           "| the closed box above through an orifice of 0.4 mm per metre, 0.06 to 0.1 s | the gauge at which the air leaves as fast as the metal takes its room, 3 449 Pa (mean of sqrt), against Bernoulli's 3 374 Pa at the bubble's measured dV/dt with ISO 5167-3's expansibility (+2.2 %); it rings up to 4.8 kPa on the way | 3 % | pass |",
            '| inverted cup: 80 x 60 mm of air under 95 mm of water in a 2D tank (`data/cases/validation/inverted-cup-2d.toml`, dx = 3 mm, κ = 1, p_atm = 3 kPa so that the head compresses it by 20 %), 1.5 s, the last 30 % averaged | the volume −0.33 % from Boyle with the head measured between the levels (the air gave up 20.5 %); the level inside the cup +0.02 dx from where that volume puts it; air mass kept to 1e-15 | 2 %; dx | pass |',
            '',
            "- The issue asks for the pressure against p_atm (V0/V)^κ with V from the inlet's volume less",

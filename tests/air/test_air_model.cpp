@@ -169,6 +169,8 @@ struct ClosedBoxFill {
   double air_mass_change = 0;    ///< relative, over the run
   double level_shortfall = 0;    ///< the liquid's sum m / rho over the width less its level, m
   double dx = 0;
+  std::vector<std::pair<double, double>> gauge;  ///< (t, p - p_atm) every 100 steps
+  std::vector<double> volume;                    ///< the bubble's volume at the same times
 };
 
 /// ladle-post's dry volume of the cavity (voids/cavity_grid.hpp: the wall-corrected colour of
@@ -196,8 +198,9 @@ double dry_volume(const Simulation& sim, double h) {
 }
 
 /// A 2D box 40 x 60 mm filled through a gate as wide as its floor (0.5 m/s after a 5 ms ramp),
-/// no vent: the level rises flat, and no air is trapped below it.
-ClosedBoxFill fill_closed_box(double kappa) {
+/// no vent (or an orifice vent of `vent_area` in its lid): the level rises flat, and no air is
+/// trapped below it.
+ClosedBoxFill fill_closed_box(double kappa, double vent_area = 0) {
   const fs::path dir = temp_dir("closed_box_" + std::to_string(int(kappa * 10)));
   write_box_stl(dir / "box.stl", 40, 60, 10);
   const std::string text = R"(
@@ -224,7 +227,8 @@ normal = [0, 1, 0]
 width = 40
 length = 10
 schedule = [[0, 0], [0.005, 0.5], [1, 0.5]]
-)";
+)" + (vent_area > 0 ? "[[vent]]\nmin = [-1, 59, -1]\nmax = [41, 61, 11]\narea = " + std::to_string(vent_area) + "\n"
+                     : std::string());
   const CaseConfig c = parse_case(text, (dir / "case.toml").string(), dir);
   MeshResult mesh = build_mesh(c);
   Simulation sim(SolverSettings::from_case(c), mesh.particles, &mesh.cavity);
@@ -241,11 +245,14 @@ schedule = [[0, 0], [0.005, 0.5], [1, 0.5]]
     if (sim.step_count() % 100 != 0) continue;
     // Boyle: the air closed at p_atm in V0 and has kept its mass.
     const double v = bubbles[0].volume, p = bubbles[0].pressure, boyle = p_atm * std::pow(v0 / v, kappa);
-    const double dry = dry_volume(sim, c.h());
     r.reached_gauge = p - p_atm;
+    r.gauge.push_back({sim.time(), p - p_atm});
+    r.volume.push_back(v);
+    if (vent_area > 0) continue;  // the air leaves: no Boyle
     r.air_mass_change = std::max(r.air_mass_change, std::abs(bubbles[0].air_mass / m0 - 1));
     r.worst_error = std::max(r.worst_error, std::abs(p - boyle) / boyle);
     if (boyle - p_atm > 5e3) r.worst_gauge_error = std::max(r.worst_gauge_error, std::abs(p - boyle) / (boyle - p_atm));
+    const double dry = dry_volume(sim, c.h());
     r.worst_volume_error = std::max(r.worst_volume_error, std::abs(v - dry) / dry);
     if (std::getenv("LADLE_TEST_VERBOSE"))
       std::printf("t %.5f p %.1f V %.6g dry %.6g\n", sim.time(), p, v, dry);
@@ -294,3 +301,99 @@ TEST_P(ClosedBoxTest, FilledFromBelowTheAirFollowsBoyle) {
 
 INSTANTIATE_TEST_SUITE_P(AirModel, ClosedBoxTest, ::testing::Values(1.4, 1.0),
                          [](const auto& info) { return info.param > 1 ? "Adiabatic" : "Isothermal"; });
+
+// Eq. (A5), the orifice: Bernoulli's C_d A sqrt(2 rho dp) at a small pressure difference,
+// the choked flow C_d A sqrt(gamma p rho (2/(gamma+1))^((gamma+1)/(gamma-1))) past the
+// critical ratio whatever the pressure behind, and nothing without a difference.
+TEST(AirModel, OrificeFlowFromBernoulliToChoked) {
+  const double cd_area = 0.61e-6, p = 101325.0, rho = 1.204;
+  const double small = orifice_flow(cd_area, p + 100.0, rho, p);
+  EXPECT_NEAR(small / (cd_area * std::sqrt(2.0 * rho * 100.0)), 1.0, 2e-3);
+  const double g = 1.4, up = 3e5, rho_up = rho * std::pow(up / p, 1 / g);
+  const double choked = cd_area * std::sqrt(g * up * rho_up * std::pow(2 / (g + 1), (g + 1) / (g - 1)));
+  EXPECT_NEAR(orifice_flow(cd_area, up, rho_up, p), choked, 1e-9 * choked);
+  EXPECT_NEAR(orifice_flow(cd_area, up, rho_up, 0.5 * p), choked, 1e-9 * choked);
+  EXPECT_LT(orifice_flow(cd_area, up, rho_up, 0.6 * up), choked);  // below the critical ratio 0.528
+  EXPECT_EQ(orifice_flow(cd_area, p, rho, p), 0.0);
+}
+
+// The air over still water in a closed tank, pressed to +1 kPa, drains through an orifice vent
+// in the lid (2D: 1 mm of opening per metre of depth) with the water held still. At a small
+// gauge pressure Eq. (A5) is Bernoulli's, so sqrt(p - p_atm) falls linearly:
+//   d sqrt(dp)/dt = -kappa p_atm C_d w sqrt(2 rho_atm) / (2 rho_atm V),
+// and the bubble empties at t_e = sqrt(dp0) / that rate; at t_e / 2 a quarter of dp0 is left.
+// An open vent would leave none at once; the air never drops below p_atm.
+TEST(AirModel, AirDrainsThroughAnOrificeVentAsBernoulliSays) {
+  const double dx = 0.004;
+  auto box = test::tank_2d(dx, Vec3(0.1, 0.12, 0), Vec3(0, 0, 0), Vec3(0.1, 0.1, 0));
+  SolverSettings s = tank_settings(dx, 10);
+  box.support = 2 * s.h;
+  const double width = 1e-3;
+  s.air.vents = {Box{Vec3(-0.01, 0.118, -1), Vec3(0.11, 0.13, 1)}};
+  s.air.vent_areas = {width};
+  const PointCloud mesh = test::make_box_particles(box);
+  const ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  sim.step();  // the first detection finds the air: one bubble, touching the orifice
+  AirModel& air = *sim.air();
+  ASSERT_EQ(air.bubbles().size(), 1u);
+  ASSERT_NEAR(air.bubbles()[0].vent_area, width, 1e-15);
+  const double p_atm = s.air.atmospheric_pressure, rho_atm = air.tracker().atmospheric_density();
+  const double dp0 = 1000.0;
+  set_pressure(air, 0, p_atm + dp0);
+  const double volume = air.bubbles()[0].volume;
+  const double rate = s.air.kappa * p_atm * s.air.discharge_coefficient * width * std::sqrt(2 * rho_atm) /
+                      (2 * rho_atm * volume);
+  const double t_empty = std::sqrt(dp0) / rate, dt = t_empty / 4000;
+  double t = 0, lowest = 1e300;
+  air.tracker().bubbles()[0].pressure = p_atm + dp0;
+  while (t < 0.5 * t_empty - 0.5 * dt) {
+    air.flow_through_vents(dt);
+    t += dt;
+  }
+  const double half = air.bubbles()[0].pressure - p_atm;
+  while (t < 1.5 * t_empty) {
+    air.flow_through_vents(dt);
+    t += dt;
+    lowest = std::min(lowest, air.bubbles()[0].pressure);
+  }
+  std::printf("t_e %.3f ms: gauge at t_e/2 %.2f Pa (Bernoulli %.2f), air out %.3g kg/m\n", 1e3 * t_empty, half,
+              0.25 * dp0, air.orifice_mass());
+  EXPECT_NEAR(half / (0.25 * dp0), 1.0, 0.01);
+  EXPECT_GE(lowest, p_atm * (1 - 1e-12));
+  EXPECT_NEAR(air.bubbles()[0].pressure, p_atm, 1e-6 * p_atm);
+  EXPECT_NEAR(air.orifice_mass(), (std::pow((p_atm + dp0) / p_atm, 1 / s.air.kappa) - 1) * rho_atm * volume,
+              1e-3 * rho_atm * volume * dp0 / p_atm);
+}
+
+// The closed box filled from below with an orifice in its lid (2D: 0.4 mm of opening per metre
+// of depth): over the late run the air leaves as fast as the metal takes its room, Bernoulli's
+// C_d w sqrt(2 dp / rho_b) = Q on the mean, with Q = -dV/dt of the bubble (least squares) and
+// rho_b the air's density at p. The gauge rings about its mean (the water column on the air's
+// spring), so the mean of sqrt(dp), which the flow follows, is compared. The air expands through
+// the nozzle: ISO 5167-3's expansibility for a small nozzle (beta -> 0),
+//   Y^2 = kappa/(kappa-1) r^(2/kappa) (1 - r^((kappa-1)/kappa)) / (1 - r),  r = p_atm / p,
+// about 0.965 here, divides Bernoulli's dp.
+TEST(AirModel, AnOrificeVentHoldsTheSteadyPressureOfItsFlow) {
+  const double width = 0.4e-3;
+  const ClosedBoxFill r = fill_closed_box(1.4, width);
+  ASSERT_GT(r.gauge.size(), 10u);
+  const double p_atm = 101325, rho_atm = p_atm / (287.05 * 293.15), cd = 0.61;
+  double n = 0, st = 0, sv = 0, stt = 0, stv = 0, late = 0, peak = 0;
+  for (size_t k = 0; k < r.gauge.size(); ++k) {
+    const auto [t, g] = r.gauge[k];
+    peak = std::max(peak, g);
+    if (t < 0.06) continue;
+    n += 1, st += t, sv += r.volume[k], stt += t * t, stv += t * r.volume[k], late += std::sqrt(std::max(g, 0.0));
+  }
+  late = std::pow(late / n, 2);
+  const double q = -(n * stv - st * sv) / (n * stt - st * st);
+  const double rho_b = rho_atm * std::pow(1 + late / p_atm, 1 / 1.4);
+  const double ratio = p_atm / (p_atm + late), k = 1.4;
+  const double y2 = k / (k - 1) * std::pow(ratio, 2 / k) * (1 - std::pow(ratio, (k - 1) / k)) / (1 - ratio);
+  const double dp = 0.5 * rho_b * std::pow(q / (cd * width), 2) / y2;
+  std::printf("steady gauge (mean sqrt)^2 %.0f Pa over 0.06..0.1 s at Q = %.4g m2/s (the gate's 0.02), Bernoulli %.0f Pa (Y^2 %.4f); at "
+              "most %.0f Pa on the way\n", late, q, dp, y2, peak);
+  EXPECT_NEAR(late / dp, 1.0, 0.03);
+  EXPECT_GT(q, 0.015);  // the metal keeps coming
+}

@@ -197,3 +197,28 @@ TEST(Report, ThreeDimensionalRunRendersSlices) {
   EXPECT_NE(html.find("mid-plane slices"), std::string::npos);
   EXPECT_NE(summary_table(r).find("(x, y, z)"), std::string::npos);
 }
+
+// A vent with an area is an orifice (air/air_model.hpp, Eq. (A5)): the solver keeps the air at
+// it as a bubble, so ladle-post counts it a pore; an open vent lets it escape.
+TEST(Report, AirAtAnOrificeVentIsAPore) {
+  const Real dx = 1e-3;
+  for (double area : {0.0, 1e-3}) {
+    CaseConfig c = test::box_case_2d("/nonexistent");
+    c.vents[0].area = area;
+    CavityMask m = box_cavity(Vec3(-dx, -dx, 0), Vec3(0.04 + dx, 0.04 + dx, 0), dx / 2, 2);
+    for (int j = 0; j < m.cells[1]; ++j)  // a mold wall of one dx all round: the border is closed
+      for (int i = 0; i < m.cells[0]; ++i)
+        if (i < 2 || j < 2 || i >= m.cells[0] - 2 || j >= m.cells[1] - 2) m.inside[size_t(m.index(i, j, 0))] = 0;
+    PostOptions o;
+    o.progress = false;
+    RunAnalyzer an(c, m, o);
+    Particles p;
+    for (double y = 0.5 * dx; y < 0.02; y += dx)
+      for (double x = 0.5 * dx; x < 0.04; x += dx) p.add(Vec3(x, y, 0), 1000 * dx * dx, 1000);
+    an.add(0.0, p);
+    const RunAnalysis r = an.finish();
+    ASSERT_EQ(r.fill.size(), 1u);
+    EXPECT_EQ(r.fill[0].pores, area > 0 ? 1 : 0) << "vent area " << area;
+    EXPECT_GT(area > 0 ? r.fill[0].pore_volume : r.fill[0].vented_volume, 3e-4);
+  }
+}

@@ -132,3 +132,26 @@ TEST(CaseConfig, ResolvedCaseReadsBack) {
   EXPECT_EQ(r.mold_file, c.mold_file);
   EXPECT_DOUBLE_EQ(r.tension_limit, c.tension_limit);
 }
+
+// A [[vent]] with an area is an orifice (air/air_model.hpp, Eq. (A5)); without one it is open.
+TEST(CaseConfig, VentAreaReadsWithItsUnitAndBadOnesAreRefused) {
+  const std::string vents = std::string(kMinimal) +
+                            "[[vent]]\nmin = [-5, 40, 0]\nmax = [5, 42, 10]\narea = \"2 mm\"\n"
+                            "[[vent]]\nmin = [-5, 40, 0]\nmax = [5, 42, 10]\n[air]\nvent_discharge_coefficient = 0.7\n";
+  CaseConfig c = parse_case(vents, "case.toml", "/base");
+  ASSERT_EQ(c.vents.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.vents[0].area, 2e-3);
+  EXPECT_EQ(c.vents[1].area, 0.0);
+  EXPECT_DOUBLE_EQ(c.air.discharge_coefficient, 0.7);
+  CaseConfig r = parse_case(resolved_case_toml(c), "resolved.toml", "/");
+  EXPECT_DOUBLE_EQ(r.vents[0].area, 2e-3);
+  EXPECT_EQ(r.vents[1].area, 0.0);
+  EXPECT_DOUBLE_EQ(r.air.discharge_coefficient, 0.7);
+  std::string negative = std::string(kMinimal) + "[[vent]]\nmin = [-5, 40, 0]\nmax = [5, 42, 10]\narea = \"-1 mm2\"\n";
+  EXPECT_NE(error_of(negative).find("vent[0].area"), std::string::npos) << error_of(negative);
+  EXPECT_NE(error_of(negative).find("must be positive"), std::string::npos);
+  std::string unit = std::string(kMinimal) + "[[vent]]\nmin = [-5, 40, 0]\nmax = [5, 42, 10]\narea = \"2 mm/s\"\n";
+  EXPECT_NE(error_of(unit).find("vent[0].area"), std::string::npos) << error_of(unit);
+  std::string cd = std::string(kMinimal) + "[air]\nvent_discharge_coefficient = 0\n";
+  EXPECT_NE(error_of(cd).find("must lie in (0, 1]"), std::string::npos) << error_of(cd);
+}

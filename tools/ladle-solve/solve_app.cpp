@@ -473,6 +473,7 @@ nlohmann::json air_summary(const AirModel& air) {
   a["vented_air_mass_kg"] = air.tracker().vented_air_mass();
   a["collapsed_air_mass_kg"] = air.tracker().lost_air_mass();
   a["wall_leaked_air_mass_kg"] = air.wall_leak_mass();
+  a["orifice_vented_air_mass_kg"] = air.orifice_mass();
   return a;
 }
 

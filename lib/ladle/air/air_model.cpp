@@ -39,8 +39,13 @@ AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h
     auto [i, j, k] = mask_.ijk(c);
     bool open = mask_.on_border(i, j, k);
     // Within half a cell of a vent box, as ladle-post has it (a box drawn in the mold just
-    // beyond the cavity wall still catches the air against that wall).
-    for (const Box& b : settings_.vents) open = open || near_box(mask_.centre(c), b, mask_.spacing, mask_.dimension);
+    // beyond the cavity wall still catches the air against that wall). A vent with an area is
+    // an orifice: the air it touches stays a bubble, Eq. (A5).
+    for (size_t v = 0; v < settings_.vents.size(); ++v) {
+      if (!near_box(mask_.centre(c), settings_.vents[v], mask_.spacing, mask_.dimension)) continue;
+      if (orifice_area(v) > 0) orifice_cells_.push_back({c, int(v)});
+      else open = true;
+    }
     open_cell_[size_t(c)] = open;
   }
   grid_edge_.assign(size_t(n), 0);
@@ -101,6 +106,18 @@ DryRegions AirModel::classify(const std::vector<std::uint8_t>& dry) const {
         open[size_t(l)] |= open_cell_[size_t(c)];
         out.wall_faces[size_t(l)] += mold_faces(mask_, c, i, j, k);
       }
+  // The orifice vents each region touches, each counted once.
+  if (!orifice_cells_.empty()) {
+    out.vent_area.assign(nr, 0.0);
+    std::vector<std::uint8_t> touched(nr * settings_.vents.size(), 0);
+    for (const auto& [c, v] : orifice_cells_) {
+      const int l = out.label[size_t(c)];
+      if (l < 0) continue;
+      std::uint8_t& t = touched[size_t(l) * settings_.vents.size() + size_t(v)];
+      if (!t) out.vent_area[size_t(l)] += orifice_area(size_t(v));
+      t = 1;
+    }
+  }
   out.kind.resize(nr);
   for (size_t r = 0; r < nr; ++r) {
     out.centroid[r] /= Real(out.cells[r]);
@@ -485,6 +502,32 @@ void AirModel::push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a
   }
 }
 
+Real orifice_flow(Real cd_area, Real p_up, Real rho_up, Real p_down) {
+  constexpr Real g = 1.4;  // air's ratio of specific heats
+  const Real critical = std::pow(2.0 / (g + 1.0), g / (g - 1.0));
+  const Real r = std::max(p_down / p_up, critical);
+  const Real expansion = std::pow(r, 2.0 / g) - std::pow(r, (g + 1.0) / g);
+  return cd_area * std::sqrt(std::max(0.0, 2.0 * g / (g - 1.0) * p_up * rho_up * expansion));
+}
+
+void AirModel::flow_through_vents(Real dt) {
+  if (orifice_cells_.empty() || dt <= 0) return;
+  const Real p_atm = settings_.atmospheric_pressure, rho_atm = tracker_.atmospheric_density();
+  const Real cd = settings_.discharge_coefficient;
+  for (Bubble& b : tracker_.bubbles()) {
+    if (b.vent_area <= 0 || b.volume <= 0) continue;
+    const Real out = b.pressure > p_atm ? orifice_flow(cd * b.vent_area, b.pressure, b.air_mass / b.volume, p_atm)
+                                        : -orifice_flow(cd * b.vent_area, p_atm, rho_atm, b.pressure);
+    const Real at_atm = rho_atm * b.volume;
+    // Explicit, and never past the atmosphere's state, as the wall leak.
+    const Real m = out > 0 ? std::max(b.air_mass - out * dt, std::min(b.air_mass, at_atm))
+                           : std::min(b.air_mass - out * dt, std::max(b.air_mass, at_atm));
+    orifice_mass_ += b.air_mass - m;
+    b.air_mass = m;
+    b.pressure = tracker_.pressure(m, b.volume);
+  }
+}
+
 Real AirModel::resolved_fraction(Real volume) const {
   return std::clamp((volume - 4.0 * resolution_volume_) / (12.0 * resolution_volume_), 0.0, 1.0);
 }
@@ -513,6 +556,7 @@ void AirModel::write_state(StateWriter& out) const {
   out.put(last_time_);
   out.put<std::uint8_t>(detected_);
   out.put(wall_leak_mass_);
+  out.put(orifice_mass_);
   // B_b's weights (from the last detection's colour), as (cell, weight) pairs.
   std::vector<Index> cells;
   std::vector<float> weights;
@@ -537,6 +581,7 @@ void AirModel::read_state(StateReader& in) {
   last_time_ = in.get<Real>();
   detected_ = in.get<std::uint8_t>() != 0;
   wall_leak_mass_ = in.get<Real>();
+  orifice_mass_ = in.get<Real>();
   const bool have_weights = in.get<std::uint8_t>() != 0;
   std::vector<Index> cells;
   std::vector<float> weights;
@@ -560,7 +605,8 @@ void AirModel::read_state(StateReader& in) {
 
 size_t AirModel::memory_bytes() const {
   auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(grid_edge_) + c(tracker_.cell_tags()) + c(field_) +
+  return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(grid_edge_) + c(orifice_cells_) +
+         c(tracker_.cell_tags()) + c(field_) +
          c(live_) + c(source_weight_) + c(stencil_) + c(wall_cells_) + c(particle_owner_) + c(bubble_liquid_) +
          c(particle_liquid_) + c(particle_force_) + c(push_gauge_);
 }

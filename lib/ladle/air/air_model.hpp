@@ -56,6 +56,16 @@
 ///   dm/dt = -(k / (mu_air L)) A_wall (p_b^2 - p_atm^2) / (2 R T),               (A4)
 /// with A_wall the faces its cells share with the mold.
 ///
+/// A [[vent]] with an `area` A is an orifice, not an opening: a region that touches it stays a
+/// bubble, and every step its air flows through the orifices it touches (their areas summed) as
+/// isentropic nozzle flow of air (gamma = 1.4, whatever the bubble's kappa), from the side at the
+/// higher pressure p_u, density rho_u, to the other at p_d:
+///   dm/dt = -+ C_d A sqrt(2 gamma/(gamma - 1) p_u rho_u (r^(2/gamma) - r^((gamma+1)/gamma))),   (A5)
+/// r = max(p_d / p_u, (2/(gamma+1))^(gamma/(gamma-1)) = 0.528): choked past the critical ratio
+/// (e.g. ISO 5167's orifice with the expansion of an ideal gas; C_d = [air]
+/// vent_discharge_coefficient, 0.61 for a sharp edge). Explicit over the step, never past the
+/// atmosphere's state. So a small vent holds pressure for a while; an open vent releases it at once.
+///
 /// The model holds while the liquid's compression under the gauge pressure, about
 /// (p_b - p_atm)/(rho0 c0^2), stays small: the run stops with one line when a bubble's gauge
 /// pressure passes half of the Tait stiffness B = rho0 c0^2 / 7 (the liquid then gives up 6 %
@@ -72,6 +82,10 @@
 #include "ladle/voids/cavity_grid.hpp"
 
 namespace ladle {
+
+/// Eq. (A5): the mass flow (kg/s; 2D: kg/(s m)) through an orifice of C_d A (m2; 2D: m) from
+/// the side at (p_up, rho_up) to the side at p_down <= p_up, choked past the critical ratio.
+Real orifice_flow(Real cd_area, Real p_up, Real rho_up, Real p_down);
 
 class AirModel {
  public:
@@ -94,6 +108,11 @@ class AirModel {
   /// per-bubble sums are a reduction here.
   void push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a, size_t n, const Vec3* inlet_x = nullptr,
                   const Real* inlet_inside = nullptr, size_t ni = 0);
+  /// Every step after push_fluid: the air that flows through the orifice vents over a step of
+  /// `dt`, Eq. (A5), at the pressures of push_fluid.
+  void flow_through_vents(Real dt);
+  /// Air that left (positive) or entered the bubbles through orifice vents so far.
+  Real orifice_mass() const { return orifice_mass_; }
 
   const std::vector<Bubble>& bubbles() const { return tracker_.bubbles(); }
   BubbleTracker& tracker() { return tracker_; }
@@ -132,6 +151,8 @@ class AirModel {
   /// 0 below four kernel supports' volume, rising to 1 at sixteen: the share of a bubble's
   /// gauge pressure that pushes the metal.
   Real resolved_fraction(Real volume) const;
+  /// Vent v's orifice area (0: an open vent).
+  Real orifice_area(size_t v) const { return v < settings_.vent_areas.size() ? settings_.vent_areas[v] : 0.0; }
   std::vector<Real> push_gauge_;       ///< scratch: per bubble, the gauge pressure that pushes
   std::vector<int> particle_owner_;    ///< scratch of push_fluid
   std::vector<Real> particle_liquid_;  ///< scratch: V_i S_b(x_i)
@@ -149,6 +170,9 @@ class AirModel {
   /// the change test need no division of the cell index.
   std::vector<std::uint8_t> grid_edge_;
   std::vector<Index> wall_cells_;        ///< cavity cells beside a mold cell, in index order
+  /// Cavity cells within half a cell of an orifice vent (one with an area), with the vent's
+  /// index, in cell order.
+  std::vector<std::pair<Index, int>> orifice_cells_;
   Real resolution_volume_ = 0;  ///< a kernel support's volume: smaller bubbles are at p_atm
   Index min_bubble_cells_ = 1;
   int film_cells_ = 0;  ///< open_dry_cells' radius
@@ -157,6 +181,7 @@ class AirModel {
   Real last_time_ = 0;
   bool detected_ = false;
   Real wall_leak_mass_ = 0;
+  Real orifice_mass_ = 0;
   struct Offset {
     int di, dj, dk;
     Real w;       ///< W(x - x_c) for the cell at this offset

@@ -89,6 +89,7 @@ void BubbleTracker::update(const DryRegions& regions, Real time, std::vector<Bub
     nu.volume = Real(nu.cells) * cell_volume_;
     nu.centroid = regions.centroid[r];
     nu.wall_faces = regions.wall_faces[r];
+    nu.vent_area = regions.vent_area.empty() ? 0.0 : regions.vent_area[r];
     std::string what;
     if (parents[r].empty()) {
       // Closed now: its air is at the atmosphere's state.
@@ -155,6 +156,7 @@ void BubbleTracker::write_bubble(StateWriter& out, const Bubble& b) {
   out.put(b.centroid);
   out.put(b.closed_at);
   out.put(b.wall_faces);
+  out.put(b.vent_area);
   out.put(b.detected_volume);
   out.put(b.detected_liquid);
 }
@@ -169,6 +171,7 @@ Bubble BubbleTracker::read_bubble(StateReader& in) {
   b.centroid = in.get<Vec3>();
   b.closed_at = in.get<Real>();
   b.wall_faces = in.get<Index>();
+  b.vent_area = in.get<Real>();
   b.detected_volume = in.get<Real>();
   b.detected_liquid = in.get<Real>();
   return b;

@@ -38,6 +38,7 @@ struct Bubble {
   Vec3 centroid = Vec3::Zero(); ///< m
   Real closed_at = 0;           ///< s, when its first part closed
   Index wall_faces = 0;         ///< cell faces it shares with the mold (air leaks through a permeable wall)
+  Real vent_area = 0;           ///< m2 (2D: m): the orifice vents it touches, Eq. (A5) of air/air_model.hpp
   /// The volume measure of air/air_model.hpp, Eq. (A2): the volume at the last detection and
   /// the particle sum L it is measured against.
   Real detected_volume = 0, detected_liquid = 0;
@@ -63,6 +64,7 @@ struct DryRegions {
   std::vector<Index> cells;       ///< per region
   std::vector<Vec3> centroid;     ///< per region, m
   std::vector<Index> wall_faces;  ///< per region
+  std::vector<Real> vent_area;    ///< per region: the areas of the orifice vents it touches (empty: none)
 };
 
 /// Carries the bubbles from one detection to the next.

@@ -128,7 +128,11 @@ RunAnalyzer::RunAnalyzer(const CaseConfig& config, CavityMask mask, PostOptions 
   r.late_fraction = s_->options.late_fraction;
   r.tracker = PoreTracker(config.dimension);
   r.mask.dimension = config.dimension;
-  s_->vents = config.run_vent_boxes();
+  // Open vents only: the air at an orifice vent (one with an area) is a bubble in the solver
+  // (air/air_model.hpp, Eq. (A5)), so a pore here.
+  const std::vector<Box> boxes = config.run_vent_boxes();
+  for (size_t v = 0; v < boxes.size(); ++v)
+    if (!(config.vents[v].area > 0)) s_->vents.push_back(boxes[v]);
   s_->gates = gate_patches_in_run(config);
   for (const auto& g : s_->gates) {
     r.gate_names.push_back(g.name);

@@ -104,6 +104,9 @@ struct Box {
 struct Vent {
   std::string name;
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();  ///< m, 3D coordinates
+  /// The vent's flow area, m2 (2D: m per metre of depth); 0: open, the air it touches is at
+  /// the atmosphere's pressure. Otherwise the air flows through it as through an orifice.
+  Real area = 0;
 };
 
 /// A block of fluid at rest at the start (dam breaks, still water).
@@ -127,6 +130,8 @@ struct AirSettings {
   Real permeability = 0.0;              ///< m2, Darcy permeability of the mold wall (sand); 0 = tight
   Real wall_thickness = 0.02;           ///< m, the air's path through a permeable wall
   std::vector<Box> vents;               ///< run coordinates (set from the case's [[vent]] boxes)
+  std::vector<Real> vent_areas;         ///< per vent: Vent::area (0: open); empty: all open
+  Real discharge_coefficient = 0.61;    ///< C_d of the vents' orifice flow, Eq. (A5)
 
   bool enabled() const { return model == AirModelChoice::Bubbles; }
   /// kg/m3 of air at atmospheric pressure and `temperature` (ideal gas, R = 287.05 J/(kg K)).

@@ -26,6 +26,8 @@ const UnitTable& table(Quantity q) {
       {Quantity::FlowRate, {{"m3/s", 1.0}, {"l/s", 1e-3}, {"cm3/s", 1e-6}, {"mm3/s", 1e-9},
                             {"m2/s", 1.0}, {"cm2/s", 1e-4}, {"mm2/s", 1e-6}}},
       {Quantity::Pressure, {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"bar", 1e5}}},
+      // 3D openings as areas; 2D runs take an opening per unit depth, a length.
+      {Quantity::Area, {{"m2", 1.0}, {"cm2", 1e-4}, {"mm2", 1e-6}, {"m", 1.0}, {"cm", 1e-2}, {"mm", 1e-3}}},
       {Quantity::Dimensionless, {{"", 1.0}}},
   };
   for (const auto& t : tables)
@@ -51,6 +53,7 @@ std::string si_unit(Quantity q) {
     case Quantity::Acceleration: return "m/s2";
     case Quantity::FlowRate: return "m3/s (3D) or m2/s (2D)";
     case Quantity::Pressure: return "Pa";
+    case Quantity::Area: return "m2 (3D) or m (2D)";
     case Quantity::Dimensionless: return "";
   }
   return "";

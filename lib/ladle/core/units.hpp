@@ -7,7 +7,7 @@
 
 namespace ladle {
 
-enum class Quantity { Length, Time, Velocity, Density, Viscosity, Acceleration, FlowRate, Pressure, Dimensionless };
+enum class Quantity { Length, Time, Velocity, Density, Viscosity, Acceleration, FlowRate, Pressure, Area, Dimensionless };
 
 /// Name of the SI unit of a quantity, for messages ("m", "s", "m/s", ...).
 std::string si_unit(Quantity q);

@@ -52,6 +52,8 @@ SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   s.gates = c.gates;
   s.air = c.air;
   s.air.vents = c.run_vent_boxes();
+  s.air.vent_areas.clear();
+  for (const auto& v : c.vents) s.air.vent_areas.push_back(v.area);
   return s;
 }
 

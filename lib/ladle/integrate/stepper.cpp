@@ -186,6 +186,7 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
     choose_dt(dm, dt_cap);
     wall = kick_drift(dm);
   });
+  if (air_) timed(times.air, [&] { air_->flow_through_vents(dm.dt); });  // Eq. (A5), over this step
   ranks_.migrate(dm);
   timed(times.inlet, [&] { inlets(dm, wall); });
 }

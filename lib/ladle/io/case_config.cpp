@@ -325,7 +325,9 @@ void read_arrays(const toml::table& root, CaseConfig& c, const CaseSource& src) 
   };
   array_of_tables("gate", [&](Section& s) { c.gates.push_back(read_gate(s, src, c)); });
   array_of_tables("vent", [&](Section& s) {
-    c.vents.push_back(read_box<Vent>(s, src, c, "vent", "vent" + std::to_string(c.vents.size())));
+    Vent v = read_box<Vent>(s, src, c, "vent", "vent" + std::to_string(c.vents.size()));
+    if (s.has("area")) v.area = std::get<Real>(read_key(s, case_key("vent", "area"), src, c));
+    c.vents.push_back(v);
   });
   array_of_tables("fluid_block", [&](Section& s) {
     c.fluid_blocks.push_back(
@@ -465,7 +467,10 @@ std::string resolved_case_toml(const CaseConfig& c) {
       if (k.section == section && (!k.only_2d || c.slice)) o << k.name << " = " << k.toml(k.bind.get(c)) << "\n";
   }
   for (const auto& g : c.gates) write_gate(o, g);
-  for (const auto& v : c.vents) write_box(o, "vent", v);
+  for (const auto& v : c.vents) {
+    write_box(o, "vent", v);
+    if (v.area > 0) o << "area = " << case_key("vent", "area").toml(v.area) << "\n";
+  }
   for (const auto& b : c.fluid_blocks) write_box(o, "fluid_block", b);
   return o.str();
 }

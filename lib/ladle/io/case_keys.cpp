@@ -261,6 +261,10 @@ std::vector<CaseKey> air_keys() {
       {.section = "air", .name = "temperature", .type = T::Number, .range = kPositive,
        .meaning = "air temperature at closure: its density is p_atm / (R T), R = 287.05 J/(kg K)", .unit_doc = "K",
        .bind = nested<&CaseConfig::air, &AirSettings::temperature>()},
+      {.section = "air", .name = "vent_discharge_coefficient",
+       .range = KeyRange{.lo = 0, .hi = 1, .lo_open = true, .message = "must lie in (0, 1]"},
+       .meaning = "C_d of the orifice flow through a `[[vent]]` with an `area` (0.61: a sharp-edged orifice)",
+       .allowed_doc = "(0, 1]", .bind = nested<&CaseConfig::air, &AirSettings::discharge_coefficient>()},
   };
 }
 
@@ -330,6 +334,13 @@ std::vector<CaseKey> array_keys() {
     keys.push_back({.section = section, .name = "max", .type = T::Vector, .quantity = Q::Length, .need = N::Required,
                     .meaning = "highest corner of the box, CAD coordinates",
                     .allowed_doc = "> `min` in every coordinate"});
+    if (vent)
+      keys.push_back({.section = "vent", .name = "area", .type = T::Quantity, .quantity = Q::Area, .need = N::Computed,
+                  .range = kPositive,
+                  .meaning = "the vent's flow area: the air flows out (or in) through it as through an orifice, "
+                             "choked past the critical pressure ratio, so a small vent holds pressure for a while "
+                             "(docs/architecture.md, Eq. (A5)); in 2D its opening per metre of depth, a length",
+                  .default_doc = "none: open, the air it touches is at the atmosphere's pressure"});
   }
   return keys;
 }
@@ -361,6 +372,7 @@ std::string quantity_doc(Quantity q) {
     case Quantity::Acceleration: return "acceleration";
     case Quantity::FlowRate: return "flow rate";
     case Quantity::Pressure: return "pressure";
+    case Quantity::Area: return "area";
     case Quantity::Dimensionless: return "—";
   }
   return "—";

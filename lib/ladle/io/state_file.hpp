@@ -27,7 +27,7 @@
 namespace ladle {
 
 // 2: no copies of the last step's rates; 3: the air model's bubbles; 4: the deepest wall contact
-inline constexpr std::uint32_t kStateFileVersion = 4;
+inline constexpr std::uint32_t kStateFileVersion = 5;
 
 /// A state file that cannot be used: missing, truncated, damaged or of another version.
 struct StateFileError : std::runtime_error {
