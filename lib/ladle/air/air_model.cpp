@@ -135,15 +135,19 @@ void AirModel::leak_through_walls(Real elapsed) {
                            (2.0 * AirSettings::kAirGasConstant * settings_.temperature);
   for (Bubble& b : tracker_.bubbles()) {
     const Real area = Real(b.wall_faces) * mask_.face_area();
-    const Real dm = conductance * area * (b.pressure * b.pressure - p_atm * p_atm) * elapsed;  // Eq. (A4)
-    const Real at_atm = tracker_.atmospheric_density() * b.volume;
-    // Explicit, and never past the atmosphere's state: the leak stops there.
-    const Real m = dm > 0 ? std::max(b.air_mass - dm, std::min(b.air_mass, at_atm))
-                          : std::min(b.air_mass - dm, std::max(b.air_mass, at_atm));
-    wall_leak_mass_ += b.air_mass - m;
-    b.air_mass = m;
-    b.pressure = tracker_.pressure(m, b.volume);
+    wall_leak_mass_ += let_out(b, conductance * area * (b.pressure * b.pressure - p_atm * p_atm) * elapsed);  // Eq. (A4)
   }
+}
+
+Real AirModel::let_out(Bubble& b, Real out) const {
+  const Real at_atm = tracker_.atmospheric_density() * b.volume;
+  // Explicit, and never past the atmosphere's state: the flow stops there.
+  const Real m = out > 0 ? std::max(b.air_mass - out, std::min(b.air_mass, at_atm))
+                         : std::min(b.air_mass - out, std::max(b.air_mass, at_atm));
+  const Real left = b.air_mass - m;
+  b.air_mass = m;
+  b.pressure = tracker_.pressure(m, b.volume);
+  return left;
 }
 
 void AirModel::detect(std::span<const Vec3> x, std::span<const Real> volume, Real time) {
@@ -518,13 +522,7 @@ void AirModel::flow_through_vents(Real dt) {
     if (b.vent_area <= 0 || b.volume <= 0) continue;
     const Real out = b.pressure > p_atm ? orifice_flow(cd * b.vent_area, b.pressure, b.air_mass / b.volume, p_atm)
                                         : -orifice_flow(cd * b.vent_area, p_atm, rho_atm, b.pressure);
-    const Real at_atm = rho_atm * b.volume;
-    // Explicit, and never past the atmosphere's state, as the wall leak.
-    const Real m = out > 0 ? std::max(b.air_mass - out * dt, std::min(b.air_mass, at_atm))
-                           : std::min(b.air_mass - out * dt, std::max(b.air_mass, at_atm));
-    orifice_mass_ += b.air_mass - m;
-    b.air_mass = m;
-    b.pressure = tracker_.pressure(m, b.volume);
+    orifice_mass_ += let_out(b, out * dt);
   }
 }
 

@@ -138,6 +138,9 @@ class AirModel {
  private:
   DryRegions classify(const std::vector<std::uint8_t>& dry) const;
   void leak_through_walls(Real elapsed);
+  /// Takes `out` kg of air (negative: puts it in) from bubble b, explicitly and never past the
+  /// atmosphere's state, and sets its pressure; returns what left (Eqs. (A4), (A5)).
+  Real let_out(Bubble& b, Real out) const;
   /// field_ from the tracker's cell tags and source_weight_; with the detection's `colour`,
   /// source_weight_ and each bubble's detected volume first (resuming has them from the
   /// checkpoint).
