@@ -5,11 +5,14 @@ as one never stopped (issue 7).
 
   check_resume.py LADLE_MESH LADLE_SOLVE SOURCE_DIR [SEED]
 
-The case is the seed high-speed fill at dx = 2 mm to 0.08 s (inlet active throughout) with a
+The case is the seed high-speed fill at dx = 2 mm to 0.1 s (inlet active throughout) with a
 checkpoint every 0.01 s of simulated time. A reference run goes to the end; a second run is
-killed (SIGKILL) at a random moment after its first checkpoint, resumed with --resume, killed
-again, resumed again to the end. Compared: every particles_*.vtp, particles.pvd, log.csv,
-leaks.csv and bubbles.csv (the run traps air beside the jet by 0.06 s). The seed is printed so that a failure can be repeated.
+killed (SIGKILL) at a random moment after its first checkpoint that holds a bubble (past the
+reference's first closed bubble), resumed with --resume, killed again, resumed again to the
+end. Compared: every particles_*.vtp, particles.pvd, log.csv,
+leaks.csv and bubbles.csv (the run traps air beside the jet by 0.06 s), and the air let out
+through an orifice vent (a 1 mm opening in the left wall, where the left pore closes) in
+run_summary.json. The seed is printed so that a failure can be repeated.
 """
 import filecmp
 import glob
@@ -35,8 +38,9 @@ def make_case(source_dir, work, name):
         elif line.startswith("dx ="):
             line = "dx = 2\n"
         elif line.startswith("end_time ="):
-            line = "end_time = 0.08\n"
+            line = "end_time = 0.1\n"
         out.append(line)
+    out.append("\n[[vent]]\nname = \"left orifice\"\nmin = [-52, 10, -1]\nmax = [-49, 40, 11]\narea = \"1 mm\"\n")
     out.append("\n[checkpoint]\nwall_interval = 0\ntime_interval = 0.01\n")
     path = os.path.join(work, name + ".toml")
     open(path, "w").writelines(out)
@@ -47,12 +51,28 @@ def checkpoints(run_dir):
     return sorted(glob.glob(os.path.join(run_dir, "checkpoint_*.state")))
 
 
-def killed_run(cmd, run_dir, rng, env):
-    """Starts cmd, waits for a checkpoint newer than those present, kills it with SIGKILL after a
-    random delay. Returns True if it was killed, False if it finished first."""
+def checkpoint_step(path):
+    return int(os.path.basename(path)[len("checkpoint_"):-len(".state")])
+
+
+def first_bubble_step(ref_dir):
+    """The step of the reference run's first logged time at or after its first closed bubble."""
+    with open(os.path.join(ref_dir, "bubbles.csv")) as f:
+        closed = [float(l.split(",")[0]) for l in f if l[:1].isdigit() and l.rstrip().endswith("closed")]
+    if not closed:
+        return None
+    with open(os.path.join(ref_dir, "log.csv")) as f:
+        rows = [l.split(",") for l in f if l[:1].isdigit()]
+    return next((int(r[1]) for r in rows if float(r[0]) >= closed[0]), None)
+
+
+def killed_run(cmd, run_dir, rng, env, min_step):
+    """Starts cmd, waits for a checkpoint newer than those present and of step `min_step` or
+    later, kills it with SIGKILL after a random delay. Returns True if it was killed, False if it
+    finished first."""
     before = set(checkpoints(run_dir))
     p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    while p.poll() is None and not (set(checkpoints(run_dir)) - before):
+    while p.poll() is None and not [c for c in set(checkpoints(run_dir)) - before if checkpoint_step(c) >= min_step]:
         time.sleep(0.005)
     time.sleep(rng.uniform(0.0, 0.4))
     if p.poll() is not None:
@@ -73,6 +93,12 @@ def main():
         ref_case = make_case(source_dir, work, "reference")
         subprocess.run([mesh, ref_case], env=env, check=True, stdout=subprocess.DEVNULL)
         subprocess.run([solve, ref_case, "--quiet"], env=env, check=True, stdout=subprocess.DEVNULL)
+        # The kills come after a checkpoint that holds a bubble, so that its state is resumed.
+        ref_dir = os.path.join(work, "reference", "run")
+        min_step = first_bubble_step(ref_dir)
+        if min_step is None:
+            print("check_resume: the reference run has no bubble: the air's state goes untested")
+            return 1
         case = make_case(source_dir, work, "killed")
         shutil.copytree(os.path.join(work, "reference", "mesh"), os.path.join(work, "killed", "mesh"))
         run_dir = os.path.join(work, "killed", "run")
@@ -80,7 +106,7 @@ def main():
         kills = 0
         cmd = [solve, case, "--quiet"]
         for attempt in range(2):
-            if killed_run(cmd, run_dir, rng, env):
+            if killed_run(cmd, run_dir, rng, env, min_step):
                 kills += 1
                 print(f"check_resume: killed (SIGKILL) with {[os.path.basename(c) for c in checkpoints(run_dir)]}")
             cmd = [solve, case, "--quiet", "--resume"]
@@ -102,7 +128,6 @@ def main():
         if truncated and "is unusable (truncated" not in p.stderr:
             print("check_resume: the truncated checkpoint was not reported:", p.stderr)
             return 1
-        ref_dir = os.path.join(work, "reference", "run")
         names = sorted(os.path.basename(f) for f in glob.glob(os.path.join(ref_dir, "particles_*.vtp")))
         names += ["particles.pvd", "log.csv", "leaks.csv", "bubbles.csv"]
         # The run must hold air in a bubble, so that the bubbles' state is what is compared.
@@ -110,6 +135,15 @@ def main():
             bubble_rows = [l for l in f if l[:1].isdigit()]
         if not bubble_rows:
             print("check_resume: the reference run has no bubble: the air's state goes untested")
+            return 1
+        # ... and let air out through the orifice, so that its state is compared too.
+        orifice = [json.load(open(os.path.join(d, "run_summary.json")))["air"]["orifice_vented_air_mass_kg"]
+                   for d in (ref_dir, run_dir)]
+        if orifice[0] <= 0:
+            print("check_resume: no air left through the orifice vent: its state goes untested")
+            return 1
+        if orifice[0] != orifice[1]:
+            print(f"check_resume: air let out through the orifice {orifice[1]} kg, reference {orifice[0]} kg")
             return 1
         problems = [n for n in names if not os.path.exists(os.path.join(run_dir, n))
                     or not filecmp.cmp(os.path.join(ref_dir, n), os.path.join(run_dir, n), shallow=False)]
@@ -138,7 +172,8 @@ def main():
                 abs(air["trapped_air_mass_kg"] - sum(in_summary.values())) > 1e-15:
             print("check_resume: run_summary.json's bubbles differ from bubbles.csv at the stop:", in_summary, at_stop)
             return 1
-        print(f"check_resume: {len(names)} files identical after {kills} kill(s) and resume")
+        print(f"check_resume: {len(names)} files identical after {kills} kill(s) and resume; "
+              f"{orifice[0]:.3g} kg/m of air let out through the orifice")
         return 0
     finally:
         shutil.rmtree(work, ignore_errors=True)

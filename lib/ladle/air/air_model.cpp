@@ -33,21 +33,16 @@ AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h
     : settings_(settings), mask_(std::move(mask)), dx_(dx), h_(h), stiffness_(liquid_stiffness) {
   reference_ = reference_colour(mask_, h_);
   const Index n = mask_.n_cells();
-  open_cell_.assign(size_t(n), 0);
-  for (Index c = 0; c < n; ++c) {
-    if (!mask_.inside[size_t(c)]) continue;
-    auto [i, j, k] = mask_.ijk(c);
-    bool open = mask_.on_border(i, j, k);
-    // Within half a cell of a vent box, as ladle-post has it (a box drawn in the mold just
-    // beyond the cavity wall still catches the air against that wall). A vent with an area is
-    // an orifice: the air it touches stays a bubble, Eq. (A5).
-    for (size_t v = 0; v < settings_.vents.size(); ++v) {
-      if (!near_box(mask_.centre(c), settings_.vents[v], mask_.spacing, mask_.dimension)) continue;
-      if (orifice_area(v) > 0) orifice_cells_.push_back({c, int(v)});
-      else open = true;
-    }
-    open_cell_[size_t(c)] = open;
-  }
+  // A vent with an area is an orifice: the air it touches stays a bubble, Eq. (A5); the others
+  // are open.
+  std::vector<Box> open_vents;
+  for (size_t v = 0; v < settings_.vents.size(); ++v)
+    if (orifice_area(v) <= 0) open_vents.push_back(settings_.vents[v]);
+  open_cell_ = open_cells(mask_, open_vents);
+  for (Index c = 0; c < n; ++c)
+    for (size_t v = 0; v < settings_.vents.size(); ++v)
+      if (mask_.inside[size_t(c)] && orifice_area(v) > 0 && near_vent(mask_, c, settings_.vents[v]))
+        orifice_cells_.push_back({c, int(v)});
   grid_edge_.assign(size_t(n), 0);
   for (Index c = 0; c < n; ++c) {
     const auto ijk = mask_.ijk(c);

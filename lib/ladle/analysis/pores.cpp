@@ -37,22 +37,16 @@ AirRegions find_air_regions(const CavityMask& mask, const std::vector<std::uint8
   const DryLabels dry = label_dry_regions(mask, dry_cells(mask, wet), film_cells(dx, mask.spacing));
   out.label = dry.label;
   auto regions = measure_regions(mask, out.label, dry.count);
-  // Vented, as the solver has it: a core cell on the grid's open border, or within half a cell
-  // of a vent box (so a vent box drawn in the mold just beyond the cavity wall still catches the
-  // air against that wall). Below resolution: fewer core cells than a (2 dx)^d block.
+  // Vented, as the solver has it: a core cell among open_cells (the grid's open border, or
+  // reaching a vent box). Below resolution: fewer core cells than a (2 dx)^d block.
   std::vector<std::uint8_t> vented(size_t(dry.count), 0);
   std::vector<Index> core_cells(size_t(dry.count), 0);
-  const Real tol = mask.spacing;  // cell half-width + half a cell of tolerance
+  const std::vector<std::uint8_t> open = open_cells(mask, vents);
   for (Index c = 0; c < mask.n_cells(); ++c) {
     const int l = out.label[size_t(c)];
     if (l < 0 || !dry.core[size_t(c)]) continue;
     ++core_cells[size_t(l)];
-    if (vented[size_t(l)]) continue;
-    const auto [i, j, k] = mask.ijk(c);
-    bool open = mask.on_border(i, j, k);
-    const Vec3 x = mask.centre(c);
-    for (const auto& b : vents) open = open || near_box(x, b, tol, mask.dimension);
-    vented[size_t(l)] = open;
+    vented[size_t(l)] |= open[size_t(c)];
   }
   out.resolution_volume = std::pow(2.0 * dx, mask.dimension);
   out.min_pore_cells = Index(std::ceil(out.resolution_volume / mask.cell_volume() - 1e-9));

@@ -11,6 +11,18 @@ bool near_box(const Vec3& x, const Box& box, Real tol, int dimension) {
   return true;
 }
 
+std::vector<std::uint8_t> open_cells(const CavityMask& mask, const std::vector<Box>& vents) {
+  std::vector<std::uint8_t> open(size_t(mask.n_cells()), 0);
+  for (Index c = 0; c < mask.n_cells(); ++c) {
+    if (!mask.inside[size_t(c)]) continue;
+    const auto [i, j, k] = mask.ijk(c);
+    bool o = mask.on_border(i, j, k);
+    for (const Box& b : vents) o = o || near_vent(mask, c, b);
+    open[size_t(c)] = o;
+  }
+  return open;
+}
+
 std::vector<int> label_components(const CavityMask& mask, const std::vector<std::uint8_t>& select, int* count) {
   const Index n = mask.n_cells();
   std::vector<int> label(size_t(n), -1);

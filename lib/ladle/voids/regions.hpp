@@ -14,6 +14,16 @@ namespace ladle {
 
 /// Whether cell centre `x` lies within `tol` of `box` (along the axes of `dimension`).
 bool near_box(const Vec3& x, const Box& box, Real tol, int dimension);
+/// Whether cell c reaches the vent `box`: its centre within a cell (its half-width and half a
+/// cell more) of the box, so that a box drawn in the mold just beyond the cavity wall still
+/// catches the air against that wall.
+inline bool near_vent(const CavityMask& mask, Index c, const Box& box) {
+  return near_box(mask.centre(c), box, mask.spacing, mask.dimension);
+}
+/// The cavity cells where air is at the atmosphere's pressure: on the grid's open border, or
+/// reaching one of the open `vents` (near_vent). A region of dry cells with one of them is
+/// vented, in the solver (air/air_model.hpp) and in ladle-post alike.
+std::vector<std::uint8_t> open_cells(const CavityMask& mask, const std::vector<Box>& vents);
 
 /// One connected region of cells.
 struct Region {
