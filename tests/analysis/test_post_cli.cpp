@@ -170,6 +170,29 @@ TEST_F(PostCli, ComparesRuns) {
   const std::string csv = slurp(base / "cmp" / "compare.csv");
   EXPECT_NE(csv.find("\n1,clean,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n2,with-pore,"), std::string::npos) << csv;
+  EXPECT_NE(r.out.find("2 of 2 runs ranked at fill fraction"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(the last that every run reaches)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not comparable"), std::string::npos) << r.out;  // the same cavity in two files
+  // The clean run fills the box; the one with the pore ends at 98.5 %: at 99 % it is not ranked, and said so.
+  r = run("--compare " + a.string() + " " + b.string() + " --at-fill 0.99 --output " + (base / "cmp").string(), base);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 of 2 runs ranked at fill fraction 0.9900 (--at-fill)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not comparable: " + a.string() + ": never reaches fill fraction 0.9900"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(PostCli, AtFillOutsideTheUnitIntervalOrWithoutCompareIsAnInputError) {
+  const fs::path a = make_case(base / "a", false);
+  const fs::path b = make_case(base / "b", false);
+  for (const std::string& args : {"--compare " + a.string() + " " + b.string() + " --at-fill 1.5 --output " + (base / "c").string(),
+                                 "--compare " + a.string() + " " + b.string() + " --at-fill 0 --output " + (base / "c").string(),
+                                 a.string() + " --at-fill 0.5"}) {
+    Result r = run(args, base);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find("--at-fill"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(base / "c")) << "nothing written for a refused option";
 }
 
 TEST_F(PostCli, MissingRunIsAnInputError) {

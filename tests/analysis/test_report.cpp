@@ -33,8 +33,9 @@ size_t count(const std::string& s, const std::string& what) {
   return n;
 }
 
-/// A 2D box filling from below at 20 mm/s with a 5 x 5 mm void in the fluid from t = 0.8 s.
-RunAnalysis synthetic_run(const fs::path& snapshots, double inlet_speed = 0.3) {
+/// A 2D box filling from below at 20 mm/s with a 5 x 5 mm void in the fluid from t = 0.8 s,
+/// snapshots every 0.1 s to 0.1 `last` s.
+RunAnalysis synthetic_run(const fs::path& snapshots, double inlet_speed = 0.3, int last = 20) {
   const Real dx = 1e-3;
   CaseConfig c = test::box_case_2d(snapshots.parent_path());
   c.name = "box-" + std::to_string(int(inlet_speed * 100));
@@ -43,7 +44,7 @@ RunAnalysis synthetic_run(const fs::path& snapshots, double inlet_speed = 0.3) {
   o.progress = false;
   o.snapshot_dir = snapshots;
   RunAnalyzer an(c, m, o);
-  for (int s = 1; s <= 20; ++s) {
+  for (int s = 1; s <= last; ++s) {
     const double t = 0.1 * s, level = std::min(0.04, 0.02 * t);
     Particles p;
     for (double y = 0.5 * dx; y < level; y += dx)
@@ -124,12 +125,78 @@ TEST(Report, CompareRanksByTrappedAir) {
   runs.push_back(synthetic_run(base / "a" / "post", 0.7));
   runs.push_back(synthetic_run(base / "b" / "post", 0.3));
   EXPECT_GT(runs[0].gate_excess(), 0.19);
-  const auto order = rank_runs(runs);
-  EXPECT_EQ(order[0], 1u);  // same trapped air and fill time: less gate excess ranks first
-  const std::string html = render_compare_html(runs);
+  const Comparison c = compare_runs(runs, 0.0);
+  EXPECT_DOUBLE_EQ(c.fill_fraction, runs[0].final_fill());  // both fill the box
+  ASSERT_EQ(c.entries.size(), 2u);
+  EXPECT_EQ(c.entries[0].run, 1u);  // same trapped air and fill time: less gate excess ranks first
+  EXPECT_TRUE(c.warnings.empty());
+  const std::string html = render_compare_html(runs, c);
   EXPECT_NE(html.find("id=\"table-ranking\""), std::string::npos);
   EXPECT_NE(html.find("id=\"plot-compare-fill\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"plot-compare-pores-fill\""), std::string::npos);
+  EXPECT_EQ(html.find("id=\"compare-warnings\""), std::string::npos);
   EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 2u);
+}
+
+// A run stopped early holds little metal and so little air: it is compared with the others at
+// the fraction it reached, not ranked first for its emptiness (issue 21).
+TEST(Report, CompareRanksAtTheLastFillFractionEveryRunReaches) {
+  const fs::path base = fs::path(testing::TempDir()) / "ladle_analysis_compare_early";
+  fs::remove_all(base);
+  std::vector<RunAnalysis> runs;
+  runs.push_back(synthetic_run(base / "whole" / "post", 0.3));
+  runs.push_back(synthetic_run(base / "stopped" / "post", 0.3, 7));  // 0.7 s: 35 % full, before the void
+  runs[1].case_name = "stopped";
+  runs[1].case_file = "stopped.toml";
+  ASSERT_EQ(runs[0].trapped().size(), 1u);
+  ASSERT_EQ(runs[1].trapped().size(), 0u);  // at its end it has no air: the old ranking put it first
+  const Comparison c = compare_runs(runs, 0.0);
+  EXPECT_NEAR(c.fill_fraction, 0.35, 0.02);
+  EXPECT_FALSE(c.named);
+  ASSERT_EQ(c.ranked(), 2u);
+  EXPECT_EQ(c.entries[0].run, 0u) << "a tie at 35 %: the order given stays";
+  for (const CompareEntry& e : c.entries) {
+    EXPECT_NEAR(e.time, 0.7, 1e-9);
+    EXPECT_EQ(e.pores, 0);
+  }
+  // At 60 % the whole run has its void and the stopped one is not ranked, with a word.
+  const Comparison at = compare_runs(runs, 0.6);
+  EXPECT_TRUE(at.named);
+  ASSERT_EQ(at.ranked(), 1u);
+  EXPECT_EQ(at.entries[0].run, 0u);
+  EXPECT_EQ(at.entries[0].pores, 1);
+  EXPECT_GT(at.entries[0].pore_volume, 9e-6);
+  EXPECT_FALSE(at.entries[1].reaches);
+  ASSERT_EQ(at.warnings.size(), 1u);
+  EXPECT_NE(at.warnings[0].find("stopped.toml: never reaches fill fraction 0.6000"), std::string::npos) << at.warnings[0];
+  const std::string csv = compare_csv(runs, at);
+  EXPECT_NE(csv.find("\n1,box-30,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n,stopped,stopped.toml,"), std::string::npos) << csv;
+  const std::string html = render_compare_html(runs, at);
+  EXPECT_NE(html.find("id=\"compare-warnings\""), std::string::npos);
+  EXPECT_NE(html.find("never reaches it"), std::string::npos);
+}
+
+TEST(Report, CompareSaysWhereRunsAreNotComparable) {
+  const fs::path base = fs::path(testing::TempDir()) / "ladle_analysis_compare_unlike";
+  fs::remove_all(base);
+  std::vector<RunAnalysis> runs;
+  runs.push_back(synthetic_run(base / "a" / "post"));
+  runs.push_back(synthetic_run(base / "b" / "post"));
+  runs.push_back(synthetic_run(base / "c" / "post"));
+  runs[1].dx = 2 * runs[0].dx;
+  runs[1].case_file = "coarse.toml";
+  runs[2].mask.inside[runs[2].mask.inside.size() / 2] ^= 1;  // a cavity of another shape, at the same dx
+  runs[2].mold_file = "other.stl";
+  runs[2].case_file = "other.toml";
+  const Comparison c = compare_runs(runs, 0.0);
+  ASSERT_EQ(c.warnings.size(), 2u);
+  EXPECT_NE(c.warnings[0].find("coarse.toml: dx 2 mm against 1 mm"), std::string::npos) << c.warnings[0];
+  EXPECT_NE(c.warnings[1].find("other.toml: another cavity than box.toml (mold other.stl"), std::string::npos)
+      << c.warnings[1];
+  runs[2].mask = runs[0].mask;  // the same cavity from a file of another name: comparable
+  EXPECT_EQ(compare_runs(runs, 0.0).warnings.size(), 1u);
+  EXPECT_EQ(c.ranked(), 3u);  // still ranked, with the word
 }
 
 TEST(Report, HeadlessChromiumRendersTheReport) {

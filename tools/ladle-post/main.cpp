@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   app.add_option("case", cases, "case file (.toml) whose run to analyse");
   app.add_option("--compare", compare, "several case files of the same mold to rank")->expected(2, 1000);
   app.add_option("--output,-o", output, "directory for the compare report (with --compare)");
+  double at_fill = 0;
+  auto* at_fill_option = app.add_option(
+      "--at-fill", at_fill, "with --compare: the fill fraction to rank the runs at (default: the last every run reaches)");
   app.add_option("--fill-threshold", opt.fill_threshold,
                  "fill fraction that counts as filled (default 0.98 x the case's stop_fill_fraction)");
   app.add_option("--late-fraction", opt.late_fraction, "share of the cavity volume reported as last to fill (0.05)");
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
     return ladle::kExitInputError;
   }
   opt.write_snapshots = !no_snapshots;
+  if (at_fill_option->count() > 0) opt.at_fill = at_fill;
   try {
     if (!compare.empty()) {
       std::vector<std::filesystem::path> files(compare.begin(), compare.end());
@@ -45,6 +49,7 @@ int main(int argc, char** argv) {
     }
     if (cases.size() != 1) throw ladle::InputError("give one case file, or --compare A.toml B.toml ... --output DIR");
     if (!output.empty()) throw ladle::InputError("--output", "", "is only used with --compare (a run's outputs go to its post directory)");
+    if (opt.at_fill) throw ladle::InputError("--at-fill", "", "is only used with --compare");
     return ladle::run_post_app(cases[0], opt, stdout);
   } catch (const ladle::InputError& e) {
     std::fprintf(stderr, "ladle-post: error: %s\n", e.what());

@@ -28,6 +28,7 @@ analysis::PostOptions to_options(const PostAppOptions& o) {
 void check_options(const PostAppOptions& o) {
   if (o.fill_threshold > 1.0) throw InputError("--fill-threshold", "", "must lie in [0, 1]");
   if (!(o.late_fraction > 0.0 && o.late_fraction <= 1.0)) throw InputError("--late-fraction", "", "must lie in (0, 1]");
+  if (o.at_fill && !(*o.at_fill > 0.0 && *o.at_fill <= 1.0)) throw InputError("--at-fill", "", "must lie in (0, 1]");
 }
 
 }  // namespace
@@ -98,19 +99,29 @@ int run_compare_app(const std::vector<std::filesystem::path>& case_files, const 
       throw InputError(c.case_file.string(), "case.dimension", "differs from " + configs[0].case_file.string());
     runs.push_back(analysis::analyze_case(c, to_options(options)));
   }
-  write_text_atomically(output_dir / "compare.csv", analysis::compare_csv(runs));
-  write_text_atomically(output_dir / "compare.html", analysis::render_compare_html(runs));
+  const analysis::Comparison comparison = analysis::compare_runs(runs, options.at_fill.value_or(0.0));
+  write_text_atomically(output_dir / "compare.csv", analysis::compare_csv(runs, comparison));
+  write_text_atomically(output_dir / "compare.html", analysis::render_compare_html(runs, comparison));
   if (!options.quiet) {
-    const auto order = analysis::rank_runs(runs);
-    std::fprintf(out, "ladle-post: %zu runs ranked (trapped air, then fill time, then gate-velocity excess)\n", runs.size());
+    std::fprintf(out,
+                 "ladle-post: %zu of %zu runs ranked at fill fraction %.4f (%s): entrapped air there, then the time "
+                 "to get there, then gate-velocity excess\n",
+                 comparison.ranked(), runs.size(), comparison.fill_fraction,
+                 comparison.named ? "--at-fill" : "the last that every run reaches");
     const double vs = runs[0].dimension == 2 ? 1e6 : 1e9;
     const char* vu = runs[0].dimension == 2 ? "mm2" : "mm3";
-    for (size_t k = 0; k < order.size(); ++k) {
-      const auto& r = runs[order[k]];
-      std::fprintf(out, "  %zu. %-24s trapped %zu pore(s) %.4g %s, fill time %s, gate excess %.3g m/s\n", k + 1,
-                   r.case_name.c_str(), r.trapped().size(), r.trapped_volume() * vs, vu,
-                   r.time_filled >= 0 ? (std::to_string(r.time_filled) + " s").c_str() : "not reached", r.gate_excess());
+    for (size_t k = 0; k < comparison.entries.size(); ++k) {
+      const analysis::CompareEntry& e = comparison.entries[k];
+      const auto& r = runs[e.run];
+      if (e.reaches)
+        std::fprintf(out, "  %zu. %-24s at t = %.4g s: %d pore(s) %.4g %s; at the end %zu pore(s) %.4g %s, fill time %s\n",
+                     k + 1, r.case_name.c_str(), e.time, e.pores, e.pore_volume * vs, vu, r.trapped().size(),
+                     r.trapped_volume() * vs, vu,
+                     r.time_filled >= 0 ? (std::to_string(r.time_filled) + " s").c_str() : "not reached");
+      else
+        std::fprintf(out, "  -. %-24s never reaches it (ends at %.4f)\n", r.case_name.c_str(), r.final_fill());
     }
+    for (const std::string& w : comparison.warnings) std::fprintf(out, "  not comparable: %s\n", w.c_str());
     std::fprintf(out, "  report                %s\n", (output_dir / "compare.html").string().c_str());
   }
   return 0;

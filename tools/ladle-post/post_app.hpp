@@ -3,6 +3,7 @@
 /// ladle-post as functions, so main.cpp stays a thin CLI layer.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ struct PostAppOptions {
   bool quiet = false;
   /// Particle pictures (speed and pressure) of the snapshots nearest these times, s.
   std::vector<double> picture_times;
+  /// --compare: the fill fraction to compare the runs at; empty: the last that every run reaches.
+  std::optional<double> at_fill;
 };
 
 /// Analyses one case's run; writes everything into its post directory. Returns the exit code.

@@ -273,66 +273,77 @@ std::string render_report_html(const RunAnalysis& r) {
   return o.str();
 }
 
-std::vector<size_t> rank_runs(const std::vector<RunAnalysis>& runs) {
-  std::vector<size_t> idx(runs.size());
-  std::iota(idx.begin(), idx.end(), 0);
-  auto ft = [&](size_t i) { return runs[i].time_filled >= 0 ? runs[i].time_filled : 1e300; };
-  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
-    const double tol = 0.5 * std::max(runs[a].mask.cell_volume(), runs[b].mask.cell_volume());
-    const double va = runs[a].trapped_volume(), vb = runs[b].trapped_volume();
-    if (std::abs(va - vb) > tol) return va < vb;
-    if (ft(a) != ft(b)) return ft(a) < ft(b);
-    return runs[a].gate_excess() < runs[b].gate_excess();
-  });
-  return idx;
+namespace {
+double max_gate_speed(const RunAnalysis& r) {
+  double m = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& g : r.gates)
+    if (std::isfinite(g.max_speed())) m = std::isnan(m) ? g.max_speed() : std::max(m, g.max_speed());
+  return m;
 }
+}  // namespace
 
-std::string compare_csv(const std::vector<RunAnalysis>& runs) {
+std::string compare_csv(const std::vector<RunAnalysis>& runs, const Comparison& c) {
   std::ostringstream o;
   o << "# ladle_format_version " << kFormatVersion << "\n";
   o << "rank,case,case_file,trapped_pores,trapped_volume_si,fill_time_s,final_fill_fraction,max_gate_speed_m_per_s,"
-       "gate_velocity_excess_m_per_s\n";
-  const auto idx = rank_runs(runs);
-  for (size_t k = 0; k < idx.size(); ++k) {
-    const auto& r = runs[idx[k]];
-    double m = 0;
-    for (const auto& g : r.gates)
-      if (std::isfinite(g.max_speed())) m = std::max(m, g.max_speed());
+       "gate_velocity_excess_m_per_s,compared_at_fill_fraction,time_at_fill_s,pores_at_fill,pore_volume_at_fill_si\n";
+  for (size_t k = 0; k < c.entries.size(); ++k) {
+    const CompareEntry& e = c.entries[k];
+    const auto& r = runs[e.run];
+    const double m = max_gate_speed(r);
     char b[256];
-    std::snprintf(b, sizeof b, ",%zu,%.9g,%s,%.6f,%.6g,%.6g\n", r.trapped().size(), r.trapped_volume(),
-                  r.time_filled >= 0 ? std::to_string(r.time_filled).c_str() : "", r.final_fill(), m, r.gate_excess());
-    o << k + 1 << ',' << r.case_name << ',' << r.case_file << b;
+    std::snprintf(b, sizeof b, ",%zu,%.9g,%s,%.6f,%.6g,%.6g,%.6f,", r.trapped().size(), r.trapped_volume(),
+                  r.time_filled >= 0 ? std::to_string(r.time_filled).c_str() : "", r.final_fill(), std::isnan(m) ? 0.0 : m,
+                  r.gate_excess(), c.fill_fraction);
+    o << (e.reaches ? std::to_string(k + 1) : "") << ',' << r.case_name << ',' << r.case_file << b;
+    if (e.reaches) o << f("%.6g", e.time) << ',' << e.pores << ',' << f("%.9g", e.pore_volume);
+    else o << ",,";
+    o << '\n';
   }
   return o.str();
 }
 
-std::string render_compare_html(const std::vector<RunAnalysis>& runs) {
+std::string render_compare_html(const std::vector<RunAnalysis>& runs, const Comparison& c) {
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"ladle_format_version\" content=\""
     << kFormatVersion << "\">\n<title>Ladle run comparison</title>\n" << kStyle << "</head>\n<body>\n";
   o << "<h1 id=\"title\">Run comparison (" << runs.size() << " runs)</h1>\n";
-  o << "<p class=\"note\">Ranked by entrapped air volume at the end (less is better), then fill time (shorter), then "
-       "gate-velocity excess over the critical velocity (smaller). Format version "
+  o << "<p class=\"note\" id=\"compare-basis\">Compared at fill fraction " << f("%.4f", c.fill_fraction)
+    << (c.named ? " (named with --at-fill)" : " (the last that every run reaches)")
+    << ", each run at its first snapshot there: ranked by the entrapped air there (less is better), then the time to "
+       "get there (shorter), then gate-velocity excess over the critical velocity (smaller). The columns after it are "
+       "each run's end. Format version "
     << kFormatVersion << ".</p>\n";
-  const auto idx = rank_runs(runs);
+  if (!c.warnings.empty()) {
+    o << "<ul id=\"compare-warnings\">\n";
+    for (const std::string& w : c.warnings) o << "<li class=\"warn\">Not comparable: " << html_escape(w) << "</li>\n";
+    o << "</ul>\n";
+  }
   const int dim = runs.empty() ? 3 : runs[0].dimension;
   const Units vu = vol_units(dim);
-  o << "<table id=\"table-ranking\"><tr><th>rank</th><th class=\"l\">case</th><th>trapped pores</th><th>trapped volume ("
-    << vu.name << ")</th><th>fill time (s)</th><th>final fill</th><th>max gate speed (m/s)</th><th>critical (m/s)</th>"
+  o << "<table id=\"table-ranking\"><tr><th>rank</th><th class=\"l\">case</th><th>time at the fraction (s)</th>"
+       "<th>pores there</th><th>air there ("
+    << vu.name << ")</th><th>trapped pores at the end</th><th>trapped volume at the end (" << vu.name
+    << ")</th><th>fill time (s)</th><th>final fill</th><th>max gate speed (m/s)</th><th>critical (m/s)</th>"
        "<th>excess (m/s)</th></tr>\n";
-  for (size_t k = 0; k < idx.size(); ++k) {
-    const auto& r = runs[idx[k]];
-    double m = std::numeric_limits<double>::quiet_NaN();
-    for (const auto& g : r.gates)
-      if (std::isfinite(g.max_speed())) m = std::isnan(m) ? g.max_speed() : std::max(m, g.max_speed());
-    o << "<tr><td>" << k + 1 << "</td><td class=\"l\">" << html_escape(r.case_name) << "<br><span class=\"note\">"
-      << html_escape(r.case_file) << "</span></td><td>" << r.trapped().size() << "</td><td>"
-      << f("%.4g", r.trapped_volume() * vu.scale) << "</td><td>" << (r.time_filled >= 0 ? f("%.4g", r.time_filled) : "not reached")
-      << "</td><td>" << f("%.4f", r.final_fill()) << "</td><td>" << f("%.3g", m) << "</td><td>"
-      << f("%.3g", r.critical_gate_velocity) << "</td><td" << (r.gate_excess() > 0 ? " class=\"warn\"" : "") << ">"
-      << f("%.3g", r.gate_excess()) << "</td></tr>\n";
+  for (size_t k = 0; k < c.entries.size(); ++k) {
+    const CompareEntry& e = c.entries[k];
+    const auto& r = runs[e.run];
+    o << "<tr><td>" << (e.reaches ? std::to_string(k + 1) : "&ndash;") << "</td><td class=\"l\">"
+      << html_escape(r.case_name) << "<br><span class=\"note\">" << html_escape(r.case_file) << "</span></td>";
+    if (e.reaches)
+      o << "<td>" << f("%.4g", e.time) << "</td><td>" << e.pores << "</td><td>" << f("%.4g", e.pore_volume * vu.scale)
+        << "</td>";
+    else
+      o << "<td class=\"warn\" colspan=\"3\">never reaches it</td>";
+    o << "<td>" << r.trapped().size() << "</td><td>" << f("%.4g", r.trapped_volume() * vu.scale) << "</td><td>"
+      << (r.time_filled >= 0 ? f("%.4g", r.time_filled) : "not reached") << "</td><td>" << f("%.4f", r.final_fill())
+      << "</td><td>" << f("%.3g", max_gate_speed(r)) << "</td><td>" << f("%.3g", r.critical_gate_velocity) << "</td><td"
+      << (r.gate_excess() > 0 ? " class=\"warn\"" : "") << ">" << f("%.3g", r.gate_excess()) << "</td></tr>\n";
   }
   o << "</table>\n";
+  std::vector<size_t> idx;
+  for (const CompareEntry& e : c.entries) idx.push_back(e.run);
   PlotSpec p = fill_fraction_plot("plot-compare-fill");
   PlotSpec q;
   q.id = "plot-compare-pores";
@@ -340,20 +351,27 @@ std::string render_compare_html(const std::vector<RunAnalysis>& runs) {
   q.x_label = "time (s)";
   q.y_label = std::string("volume (") + (dim == 2 ? "mm2" : "mm3") + ")";
   q.y_min = 0.0;
+  PlotSpec w = q;  // like with like: the air against the fill fraction
+  w.id = "plot-compare-pores-fill";
+  w.title = "Entrapped air volume against the fill fraction";
+  w.x_label = "fill fraction";
   int k = 0;
   for (size_t i : idx) {
     const auto& r = runs[i];
     PlotSeries s{r.case_name, {}, {}, kPalette[k % 10], false};
-    PlotSeries v{r.case_name, {}, {}, kPalette[k % 10], false};
+    PlotSeries v = s, u = s;
     ++k;
     for (const auto& row : r.fill) {
       s.x.push_back(row.time), s.y.push_back(row.wet_fraction);
       v.x.push_back(row.time), v.y.push_back(row.pore_volume * vu.scale);
+      u.x.push_back(row.wet_fraction), u.y.push_back(row.pore_volume * vu.scale);
     }
     p.series.push_back(s);
     q.series.push_back(v);
+    w.series.push_back(u);
   }
-  o << "<h2>Fill fraction</h2>\n" << svg_line_plot(p) << "<h2>Entrapped air</h2>\n" << svg_line_plot(q);
+  o << "<h2>Fill fraction</h2>\n" << svg_line_plot(p) << "<h2>Entrapped air</h2>\n" << svg_line_plot(w)
+    << svg_line_plot(q);
   o << "<h2>Fill time of each run</h2>\n";
   k = 0;
   for (size_t i : idx) {

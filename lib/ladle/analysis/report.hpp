@@ -2,20 +2,21 @@
 #pragma once
 /// Self-contained HTML reports: inline SVG plots, PNG pictures as base64 data URIs, no script,
 /// no external resource. Element ids: plot-fill, plot-pores, plot-gates, img-fill-N,
-/// img-fill-time, table-pores, table-summary; compare report: table-ranking, plot-compare-fill.
+/// img-fill-time, table-pores, table-summary; compare report: compare-basis, compare-warnings,
+/// table-ranking, plot-compare-fill.
 #include <string>
 #include <vector>
 
+#include "ladle/analysis/compare.hpp"
 #include "ladle/analysis/run_analysis.hpp"
 
 namespace ladle::analysis {
 
 std::string render_report_html(const RunAnalysis& run);
 
-/// Ranks runs of the same mold by trapped air volume, then fill time, then gate-velocity excess.
-/// Returns the indices of `runs`, best first.
-std::vector<size_t> rank_runs(const std::vector<RunAnalysis>& runs);
-std::string render_compare_html(const std::vector<RunAnalysis>& runs);
-std::string compare_csv(const std::vector<RunAnalysis>& runs);
+/// The compare report and table of `runs` in the order and at the fill fraction of `comparison`
+/// (analysis/compare.hpp), its warnings included.
+std::string render_compare_html(const std::vector<RunAnalysis>& runs, const Comparison& comparison);
+std::string compare_csv(const std::vector<RunAnalysis>& runs, const Comparison& comparison);
 
 }  // namespace ladle::analysis

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Several runs of one mold ranked like with like (ladle-post --compare): each run at the same
+/// fill fraction, the last that every run reaches or one the user names (--at-fill), so that a
+/// run stopped early (little metal, so little air) does not rank above a longer one. Where runs
+/// are not comparable (another mold, another dx, a run that never reaches the fraction) the
+/// comparison says so.
+#include <string>
+#include <vector>
+
+#include "ladle/analysis/run_analysis.hpp"
+
+namespace ladle::analysis {
+
+/// One run at the comparison's fill fraction: its first snapshot there or past it.
+struct CompareEntry {
+  size_t run = 0;         ///< index into the runs
+  bool reaches = false;   ///< its wet fraction reaches the comparison's fraction
+  double time = -1;       ///< s, of that snapshot (< 0: never reached)
+  double fill = 0;        ///< its wet fraction
+  int pores = 0;          ///< entrapped pores in it
+  Real pore_volume = 0;   ///< entrapped air in it, m3 (2D: m2)
+};
+
+struct Comparison {
+  double fill_fraction = 0;  ///< where the runs are compared
+  bool named = false;        ///< given by the user; else the last fraction that every run reaches
+  /// The runs that reach it, best first (less entrapped air there, then sooner there, then less
+  /// gate-velocity excess), then those that do not, in the order given.
+  std::vector<CompareEntry> entries;
+  /// One line each: where runs are not comparable.
+  std::vector<std::string> warnings;
+  size_t ranked() const;
+};
+
+/// `at_fill` in (0, 1], or <= 0 for the last fraction every run reaches.
+Comparison compare_runs(const std::vector<RunAnalysis>& runs, double at_fill);
+
+}  // namespace ladle::analysis
