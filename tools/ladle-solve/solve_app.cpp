@@ -15,6 +15,7 @@
 #include "ladle/core/error.hpp"
 #include "ladle/core/hash.hpp"
 #include "ladle/core/progress.hpp"
+#include "ladle/core/text.hpp"
 #include "ladle/integrate/simulation.hpp"
 #include "ladle/io/case_keys.hpp"
 #include "ladle/io/point_cloud.hpp"
@@ -40,12 +41,6 @@ double read_cavity_volume(const std::filesystem::path& report_path) {
   } catch (const std::exception&) {
   }
   return 0.0;
-}
-
-std::string format_number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
 }
 
 constexpr const char* kCheckpointPrefix = "checkpoint_";
@@ -411,8 +406,8 @@ RunResult SolveRun::run() {
   if (options_.resume) resume_from_checkpoint(); else start_fresh();
   log_ << state_.log;
   const std::string chosen =
-      sound_speed_auto_ ? "# [fluid] sound_speed = \"auto\" chose " + format_number(config_.sound_speed) +
-                              " m/s: ten times " + format_number(expected_speed_.speed) + " m/s, " +
+      sound_speed_auto_ ? "# [fluid] sound_speed = \"auto\" chose " + printf_string("%.4g", config_.sound_speed) +
+                              " m/s: ten times " + printf_string("%.4g", expected_speed_.speed) + " m/s, " +
                               expected_speed_.source + "\n"
                         : "";
   std::string resolved = resolved_case_toml(config_);

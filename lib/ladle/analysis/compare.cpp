@@ -8,14 +8,10 @@
 #include <fstream>
 #include <iterator>
 
+#include "ladle/core/text.hpp"
+
 namespace ladle::analysis {
 namespace {
-
-std::string number(const char* format, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
 
 double highest_fill(const RunAnalysis& r) {
   double f = 0;
@@ -66,8 +62,8 @@ void check_like(const std::vector<RunAnalysis>& runs, std::vector<std::string>& 
       warnings.push_back(r.case_file + ": another cavity than " + first.case_file + " (mold " + r.mold_file +
                          " against " + first.mold_file + ")");
     if (!same_dx)
-      warnings.push_back(r.case_file + ": dx " + number("%.4g", r.dx * 1e3) + " mm against " +
-                         number("%.4g", first.dx * 1e3) + " mm in " + first.case_file +
+      warnings.push_back(r.case_file + ": dx " + printf_string("%.4g", r.dx * 1e3) + " mm against " +
+                         printf_string("%.4g", first.dx * 1e3) + " mm in " + first.case_file +
                          " (pores of a few dx differ with the resolution)");
   }
 }
@@ -97,8 +93,8 @@ Comparison compare_runs(const std::vector<RunAnalysis>& runs, double at_fill) {
       continue;
     }
     missed.push_back(e);
-    c.warnings.push_back(runs[k].case_file + ": never reaches fill fraction " + number("%.4f", c.fill_fraction) +
-                         " (it ends at " + number("%.4f", highest_fill(runs[k])) + "): not ranked");
+    c.warnings.push_back(runs[k].case_file + ": never reaches fill fraction " + printf_string("%.4f", c.fill_fraction) +
+                         " (it ends at " + printf_string("%.4f", highest_fill(runs[k])) + "): not ranked");
   }
   std::stable_sort(reached.begin(), reached.end(), [&](const CompareEntry& a, const CompareEntry& b) {
     const RunAnalysis &ra = runs[a.run], &rb = runs[b.run];

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ladle/analysis/report.hpp"
 
+#include "ladle/core/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,12 +30,7 @@ PlotSpec fill_fraction_plot(const std::string& id) {
   return p;
 }
 
-std::string f(const char* spec, double v) {
-  if (!std::isfinite(v)) return "&ndash;";
-  char b[64];
-  std::snprintf(b, sizeof b, spec, v);
-  return b;
-}
+std::string f(const char* spec, double v) { return std::isfinite(v) ? printf_string(spec, v) : "&ndash;"; }
 
 const char* kStyle = R"(<style>
 body{font-family:sans-serif;margin:24px;max-width:1200px;color:#222}

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ladle/analysis/run_analysis.hpp"
 
+#include "ladle/core/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,12 +24,6 @@ namespace ladle::analysis {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 /// Occupancy picture of one snapshot: mold grey, metal blue, vented air light, pores red.
 Raster render_occupancy(const CavityMask& mask, const std::vector<std::uint8_t>& wet, const AirRegions& air,
@@ -201,9 +197,9 @@ void RunAnalyzer::add(double time, const Particles& particles) {
       }
       lab.values[size_t(c)] = v;
     }
-    img.metadata["time"] = fmt("%.9g", time);
+    img.metadata["time"] = printf_string("%.9g", time);
     img.metadata["dimension"] = std::to_string(r.dimension);
-    img.metadata["dx"] = fmt("%.9g", r.dx);
+    img.metadata["dx"] = printf_string("%.9g", r.dx);
     char name[64];
     std::snprintf(name, sizeof name, "occupancy_%06d.vti", s.frame);
     if (s.pvd.empty()) ensure_writable_directory(s.options.snapshot_dir, "post directory");
@@ -216,7 +212,7 @@ void RunAnalyzer::add(double time, const Particles& particles) {
     Picture p;
     p.id = "img-fill-" + std::to_string(r.pictures.size() + 1);
     p.time = time;
-    p.caption = "t = " + fmt("%.4g", time) + " s, fill " + fmt("%.1f", 100 * row.wet_fraction) + " %";
+    p.caption = "t = " + printf_string("%.4g", time) + " s, fill " + printf_string("%.1f", 100 * row.wet_fraction) + " %";
     p.png = encode_png(render_occupancy(mask, wet, air, ids));
     r.pictures.push_back(std::move(p));
     // Skip levels passed by the same snapshot.
@@ -236,7 +232,7 @@ RunAnalysis RunAnalyzer::finish() {
     Picture p;
     p.id = "img-fill-" + std::to_string(r.pictures.size() + 1);
     p.time = r.times.back();
-    p.caption = "t = " + fmt("%.4g", p.time) + " s (last snapshot), fill " + fmt("%.1f", 100 * r.final_fill()) + " %";
+    p.caption = "t = " + printf_string("%.4g", p.time) + " s (last snapshot), fill " + printf_string("%.1f", 100 * r.final_fill()) + " %";
     p.png = encode_png(render_occupancy(mask, s.last_wet, s.last_air, s.last_ids));
     r.pictures.push_back(std::move(p));
   }
@@ -264,13 +260,13 @@ RunAnalysis RunAnalyzer::finish() {
       },
       markers);
   const int bw = std::max(160, std::min(field.width(), 400));
-  Raster bar = colour_bar(bw, fmt("%.3g", t0), fmt("%.3g", t1));  // seconds
+  Raster bar = colour_bar(bw, printf_string("%.3g", t0), printf_string("%.3g", t1));  // seconds
   Raster pic(std::max(field.width(), bw), field.height() + 8 + bar.height(), {255, 255, 255});
   pic.blit(field, 0, 0);
   pic.blit(bar, 0, field.height() + 8);
   r.fill_time_picture.id = "img-fill-time";
   r.fill_time_picture.time = r.times.empty() ? 0 : r.times.back();
-  r.fill_time_picture.caption = "Fill time (first time wet), " + fmt("%.3g", t0) + " s to " + fmt("%.3g", t1) +
+  r.fill_time_picture.caption = "Fill time (first time wet), " + printf_string("%.3g", t0) + " s to " + printf_string("%.3g", t1) +
                                 " s; white: never filled; L: last to fill; P: trapped pores";
   r.fill_time_picture.png = encode_png(pic);
   return std::move(s.run);
@@ -336,7 +332,7 @@ std::string gates_csv(const RunAnalysis& r) {
   for (size_t i = 0; i < r.times.size(); ++i)
     for (const auto& g : r.gates) {
       const double v = g.speed[i];
-      o << fmt("%.9g", r.times[i]) << ',' << g.name << ',' << (std::isfinite(v) ? fmt("%.6g", v) : "") << ','
+      o << printf_string("%.9g", r.times[i]) << ',' << g.name << ',' << (std::isfinite(v) ? printf_string("%.6g", v) : "") << ','
         << g.particles[i] << ',' << (std::isfinite(v) && v > r.critical_gate_velocity ? 1 : 0) << '\n';
     }
   return o.str();
@@ -360,7 +356,7 @@ std::string pores_csv(const RunAnalysis& r) {
       o << b;
       // The solver's bubble in it (air/air_model.hpp); empty without one (vacuum, or no match).
       if (const SolverBubble* air = bubble_of_pore(r.bubbles, s.time, g))
-        o << fmt(",%.9g", air->pressure) << fmt(",%.9g", air->air_mass) << ',' << air->id << '\n';
+        o << printf_string(",%.9g", air->pressure) << printf_string(",%.9g", air->air_mass) << ',' << air->id << '\n';
       else
         o << ",,\n";
     }
@@ -449,16 +445,16 @@ std::string summary_table(const RunAnalysis& r) {
   const char* vu = d2 ? "mm2" : "mm3";
   std::ostringstream o;
   o << "ladle-post: " << r.case_name << " (" << r.dimension << "D, " << r.times.size() << " snapshots";
-  if (!r.times.empty()) o << ", t = " << fmt("%.4g", r.times.front()) << " .. " << fmt("%.4g", r.times.back()) << " s";
+  if (!r.times.empty()) o << ", t = " << printf_string("%.4g", r.times.front()) << " .. " << printf_string("%.4g", r.times.back()) << " s";
   o << ")\n";
-  o << "  final fill fraction   " << fmt("%.4f", r.final_fill()) << " (mass check "
-    << fmt("%.4f", r.fill.empty() ? 0.0 : r.fill.back().mass_fraction) << ")\n";
+  o << "  final fill fraction   " << printf_string("%.4f", r.final_fill()) << " (mass check "
+    << printf_string("%.4f", r.fill.empty() ? 0.0 : r.fill.back().mass_fraction) << ")\n";
   o << "  fill time             "
-    << (r.time_filled >= 0 ? fmt("%.4g s", r.time_filled) : std::string("not reached"))
-    << " (fill fraction >= " << fmt("%.3g", r.fill_threshold) << ")\n";
+    << (r.time_filled >= 0 ? printf_string("%.4g s", r.time_filled) : std::string("not reached"))
+    << " (fill fraction >= " << printf_string("%.3g", r.fill_threshold) << ")\n";
   const auto trapped = r.trapped();
-  o << "  trapped pores         " << trapped.size() << ", " << fmt("%.4g ", r.trapped_volume() * vscale) << vu
-    << " (pores below " << fmt("%.4g ", r.resolution_volume * vscale) << vu << " = (2 dx)^" << r.dimension
+  o << "  trapped pores         " << trapped.size() << ", " << printf_string("%.4g ", r.trapped_volume() * vscale) << vu
+    << " (pores below " << printf_string("%.4g ", r.resolution_volume * vscale) << vu << " = (2 dx)^" << r.dimension
     << " are below resolution: " << (r.fill.empty() ? 0 : r.fill.back().below_resolution) << " at the end)\n";
   if (!trapped.empty()) {
     o << "    id  volume_" << vu << "  max_volume_" << vu << "  eq_diameter_mm  centroid_mm" << (d2 ? " (x, y)" : " (x, y, z)")
@@ -479,17 +475,17 @@ std::string summary_table(const RunAnalysis& r) {
   }
   for (const auto& g : r.gates) {
     const double m = g.max_speed();
-    o << "  gate " << g.name << ": max normal speed " << (std::isfinite(m) ? fmt("%.3g m/s", m) : std::string("n/a"))
-      << " (critical " << fmt("%.3g", r.critical_gate_velocity) << " m/s)";
+    o << "  gate " << g.name << ": max normal speed " << (std::isfinite(m) ? printf_string("%.3g m/s", m) : std::string("n/a"))
+      << " (critical " << printf_string("%.3g", r.critical_gate_velocity) << " m/s)";
     const double ta = g.time_above(r.times, r.critical_gate_velocity);
-    if (std::isfinite(m) && m > r.critical_gate_velocity) o << " EXCEEDED, for " << fmt("%.3g", ta) << " s";
+    if (std::isfinite(m) && m > r.critical_gate_velocity) o << " EXCEEDED, for " << printf_string("%.3g", ta) << " s";
     o << "\n";
   }
   if (!r.late.empty()) {
     const auto& g = r.late.front();
-    o << "  last to fill          " << r.late.size() << " region(s); largest " << fmt("%.4g ", g.volume * vscale) << vu
-      << " at (" << fmt("%.2f", g.centroid.x() * 1e3) << ", " << fmt("%.2f", g.centroid.y() * 1e3);
-    if (!d2) o << ", " << fmt("%.2f", g.centroid.z() * 1e3);
+    o << "  last to fill          " << r.late.size() << " region(s); largest " << printf_string("%.4g ", g.volume * vscale) << vu
+      << " at (" << printf_string("%.2f", g.centroid.x() * 1e3) << ", " << printf_string("%.2f", g.centroid.y() * 1e3);
+    if (!d2) o << ", " << printf_string("%.2f", g.centroid.z() * 1e3);
     o << ") mm\n";
   }
   return o.str();
@@ -515,7 +511,7 @@ void write_run_outputs(const RunAnalysis& r, const std::filesystem::path& dir) {
   for (size_t c = 0; c < r.late_label.size(); ++c) late.values[c] = r.late_label[c] + 1;
   cav.values.assign(r.mask.inside.begin(), r.mask.inside.end());
   img.metadata["dimension"] = std::to_string(r.dimension);
-  img.metadata["dx"] = fmt("%.9g", r.dx);
+  img.metadata["dx"] = printf_string("%.9g", r.dx);
   write_vti(dir / "fill_time.vti", img);
   write_atomically(dir / "fill_time.png", [&](const std::filesystem::path& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");

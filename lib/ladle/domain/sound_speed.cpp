@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "ladle/core/text.hpp"
 #include "ladle/domain/solver_settings.hpp"
 #include "ladle/inlet/gate_inlet.hpp"
 #include "ladle/particles/particle_kind.hpp"
@@ -15,12 +16,6 @@ namespace ladle {
 Real ExpectedSpeed::auto_sound_speed() const { return std::ceil(kSoundSpeedFactor * speed * 10.0 - 1e-9) / 10.0; }
 
 namespace {
-
-std::string format(const char* fmt, double a, double b = 0.0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
-}
 
 /// The highest speed of a schedule: it is piecewise linear, so at one of its nodes.
 Real top_scheduled_speed(const FlowSchedule& schedule, Real open_area) {
@@ -65,16 +60,19 @@ ExpectedSpeed expected_top_speed(const SolverSettings& s, const PointCloud& mesh
     const Real v = top_scheduled_speed(s.gates[gi].schedule, inlet_open_area(gate_front[gi], s.dx, s.dimension));
     const Real fall = std::max(0.0, gate_height[gi] / Real(gate_front[gi]) - wall_lo);
     consider(std::sqrt(v * v + 2.0 * g * fall),
-             "gate '" + s.gates[gi].name + "': " + format("%.3g m/s plus a free fall of %.3g m", v, fall));
+             "gate '" + s.gates[gi].name + "': " + printf_string("%.3g m/s plus a free fall of %.3g m", v, fall));
   }
   if (fluid_lo <= fluid_hi) {
     const Real top_z = fluid_hi + 0.5 * s.dx, depth = top_z - (fluid_lo - 0.5 * s.dx);
-    consider(2.0 * std::sqrt(g * depth), format("the initial fluid's collapse, 2 sqrt(g H) with H = %.3g m", depth));
+    consider(2.0 * std::sqrt(g * depth),
+             printf_string("the initial fluid's collapse, 2 sqrt(g H) with H = %.3g m", depth));
     const Real fall = std::max(0.0, top_z - wall_lo);
-    consider(std::sqrt(2.0 * g * fall), format("the initial fluid's free fall of %.3g m to the mold's bottom", fall));
+    consider(std::sqrt(2.0 * g * fall),
+             printf_string("the initial fluid's free fall of %.3g m to the mold's bottom", fall));
   }
   if (top.source.empty())
-    consider(std::sqrt(2.0 * g * (wall_hi - wall_lo)), format("a free fall over the mold's height, %.3g m", wall_hi - wall_lo));
+    consider(std::sqrt(2.0 * g * (wall_hi - wall_lo)),
+             printf_string("a free fall over the mold's height, %.3g m", wall_hi - wall_lo));
   return top;
 }
 
