@@ -130,13 +130,9 @@ def main():
             return 1
         names = sorted(os.path.basename(f) for f in glob.glob(os.path.join(ref_dir, "particles_*.vtp")))
         names += ["particles.pvd", "log.csv", "leaks.csv", "bubbles.csv"]
-        # The run must hold air in a bubble, so that the bubbles' state is what is compared.
         with open(os.path.join(ref_dir, "bubbles.csv")) as f:
-            bubble_rows = [l for l in f if l[:1].isdigit()]
-        if not bubble_rows:
-            print("check_resume: the reference run has no bubble: the air's state goes untested")
-            return 1
-        # ... and let air out through the orifice, so that its state is compared too.
+            bubble_rows = [l for l in f if l[:1].isdigit()]  # not empty: first_bubble_step found one
+        # The run must let air out through the orifice, so that its state is compared too.
         orifice = [json.load(open(os.path.join(d, "run_summary.json")))["air"]["orifice_vented_air_mass_kg"]
                    for d in (ref_dir, run_dir)]
         if orifice[0] <= 0:

@@ -26,7 +26,6 @@ CompareEntry entry_at(const RunAnalysis& r, size_t index, double fraction) {
     if (row.wet_fraction < fraction) continue;
     e.reaches = true;
     e.time = row.time;
-    e.fill = row.wet_fraction;
     e.pores = row.pores;
     e.pore_volume = row.pore_volume;
     break;

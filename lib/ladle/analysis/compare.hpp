@@ -17,7 +17,6 @@ struct CompareEntry {
   size_t run = 0;         ///< index into the runs
   bool reaches = false;   ///< its wet fraction reaches the comparison's fraction
   double time = -1;       ///< s, of that snapshot (< 0: never reached)
-  double fill = 0;        ///< its wet fraction
   int pores = 0;          ///< entrapped pores in it
   Real pore_volume = 0;   ///< entrapped air in it, m3 (2D: m2)
 };

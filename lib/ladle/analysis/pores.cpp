@@ -31,6 +31,11 @@ Real AirRegions::volume(AirKind k) const {
 
 AirRegions find_air_regions(const CavityMask& mask, const std::vector<std::uint8_t>& wet,
                             const std::vector<Box>& vents, Real dx) {
+  return find_air_regions_with_open_cells(mask, wet, open_cells(mask, vents), dx);
+}
+
+AirRegions find_air_regions_with_open_cells(const CavityMask& mask, const std::vector<std::uint8_t>& wet,
+                                            const std::vector<std::uint8_t>& open, Real dx) {
   AirRegions out;
   // The solver's split (voids/regions.hpp): a film or neck of dry cells thinner than about 2 dx,
   // which is a liquid film the colour reads as broken, joins no regions.
@@ -41,7 +46,6 @@ AirRegions find_air_regions(const CavityMask& mask, const std::vector<std::uint8
   // reaching a vent box). Below resolution: fewer core cells than a (2 dx)^d block.
   std::vector<std::uint8_t> vented(size_t(dry.count), 0);
   std::vector<Index> core_cells(size_t(dry.count), 0);
-  const std::vector<std::uint8_t> open = open_cells(mask, vents);
   for (Index c = 0; c < mask.n_cells(); ++c) {
     const int l = out.label[size_t(c)];
     if (l < 0 || !dry.core[size_t(c)]) continue;

@@ -37,7 +37,11 @@ struct AirRegions {
   Real volume(AirKind k) const;
 };
 
-/// Classifies the dry cavity cells of one snapshot. `dx` is the particle spacing.
+/// Classifies the dry cavity cells of one snapshot. `dx` is the particle spacing; `open` the
+/// cells of voids/regions.hpp open_cells, which do not change from snapshot to snapshot.
+AirRegions find_air_regions_with_open_cells(const CavityMask& mask, const std::vector<std::uint8_t>& wet,
+                                            const std::vector<std::uint8_t>& open, Real dx);
+/// The same with the open cells of the open `vents`.
 AirRegions find_air_regions(const CavityMask& mask, const std::vector<std::uint8_t>& wet,
                             const std::vector<Box>& vents, Real dx);
 

@@ -89,7 +89,7 @@ double RunAnalysis::gate_excess() const {
 struct RunAnalyzer::State {
   CaseConfig config;
   PostOptions options;
-  std::vector<Box> vents;
+  std::vector<std::uint8_t> open_cells;  ///< where air is vented (voids/regions.hpp), once per run
   std::vector<GatePatch> gates;
   RunAnalysis run;
   FillTimeField fill_time;
@@ -127,8 +127,10 @@ RunAnalyzer::RunAnalyzer(const CaseConfig& config, CavityMask mask, PostOptions 
   // Open vents only: the air at an orifice vent (one with an area) is a bubble in the solver
   // (air/air_model.hpp, Eq. (A5)), so a pore here.
   const std::vector<Box> boxes = config.run_vent_boxes();
+  std::vector<Box> open_vents;
   for (size_t v = 0; v < boxes.size(); ++v)
-    if (!(config.vents[v].area > 0)) s_->vents.push_back(boxes[v]);
+    if (!(config.vents[v].area > 0)) open_vents.push_back(boxes[v]);
+  s_->open_cells = open_cells(r.mask, open_vents);
   s_->gates = gate_patches_in_run(config);
   for (const auto& g : s_->gates) {
     r.gate_names.push_back(g.name);
@@ -145,7 +147,7 @@ void RunAnalyzer::add(double time, const Particles& particles) {
   const auto colour = colour_field(mask, particles, r.h);
   if (s.reference.empty()) s.reference = reference_colour(mask, r.h);
   auto wet = wet_cells(mask, colour, 0.5, &s.reference);
-  AirRegions air = find_air_regions(mask, wet, s.vents, r.dx);
+  AirRegions air = find_air_regions_with_open_cells(mask, wet, s.open_cells, r.dx);
   std::vector<int> ids = r.tracker.update(time, air);
   s.fill_time.add(time, wet);
   r.min_pore_cells = air.min_pore_cells;
@@ -212,7 +214,8 @@ void RunAnalyzer::add(double time, const Particles& particles) {
     Picture p;
     p.id = "img-fill-" + std::to_string(r.pictures.size() + 1);
     p.time = time;
-    p.caption = "t = " + printf_string("%.4g", time) + " s, fill " + printf_string("%.1f", 100 * row.wet_fraction) + " %";
+    p.caption =
+        "t = " + printf_string("%.4g", time) + " s, fill " + printf_string("%.1f", 100 * row.wet_fraction) + " %";
     p.png = encode_png(render_occupancy(mask, wet, air, ids));
     r.pictures.push_back(std::move(p));
     // Skip levels passed by the same snapshot.
@@ -232,7 +235,8 @@ RunAnalysis RunAnalyzer::finish() {
     Picture p;
     p.id = "img-fill-" + std::to_string(r.pictures.size() + 1);
     p.time = r.times.back();
-    p.caption = "t = " + printf_string("%.4g", p.time) + " s (last snapshot), fill " + printf_string("%.1f", 100 * r.final_fill()) + " %";
+    p.caption = "t = " + printf_string("%.4g", p.time) + " s (last snapshot), fill " +
+                printf_string("%.1f", 100 * r.final_fill()) + " %";
     p.png = encode_png(render_occupancy(mask, s.last_wet, s.last_air, s.last_ids));
     r.pictures.push_back(std::move(p));
   }
@@ -266,8 +270,8 @@ RunAnalysis RunAnalyzer::finish() {
   pic.blit(bar, 0, field.height() + 8);
   r.fill_time_picture.id = "img-fill-time";
   r.fill_time_picture.time = r.times.empty() ? 0 : r.times.back();
-  r.fill_time_picture.caption = "Fill time (first time wet), " + printf_string("%.3g", t0) + " s to " + printf_string("%.3g", t1) +
-                                " s; white: never filled; L: last to fill; P: trapped pores";
+  r.fill_time_picture.caption = "Fill time (first time wet), " + printf_string("%.3g", t0) + " s to " +
+                                printf_string("%.3g", t1) + " s; white: never filled; L: last to fill; P: trapped pores";
   r.fill_time_picture.png = encode_png(pic);
   return std::move(s.run);
 }
@@ -332,7 +336,8 @@ std::string gates_csv(const RunAnalysis& r) {
   for (size_t i = 0; i < r.times.size(); ++i)
     for (const auto& g : r.gates) {
       const double v = g.speed[i];
-      o << printf_string("%.9g", r.times[i]) << ',' << g.name << ',' << (std::isfinite(v) ? printf_string("%.6g", v) : "") << ','
+      o << printf_string("%.9g", r.times[i]) << ',' << g.name << ','
+        << (std::isfinite(v) ? printf_string("%.6g", v) : "") << ','
         << g.particles[i] << ',' << (std::isfinite(v) && v > r.critical_gate_velocity ? 1 : 0) << '\n';
     }
   return o.str();
@@ -445,7 +450,8 @@ std::string summary_table(const RunAnalysis& r) {
   const char* vu = d2 ? "mm2" : "mm3";
   std::ostringstream o;
   o << "ladle-post: " << r.case_name << " (" << r.dimension << "D, " << r.times.size() << " snapshots";
-  if (!r.times.empty()) o << ", t = " << printf_string("%.4g", r.times.front()) << " .. " << printf_string("%.4g", r.times.back()) << " s";
+  if (!r.times.empty())
+    o << ", t = " << printf_string("%.4g", r.times.front()) << " .. " << printf_string("%.4g", r.times.back()) << " s";
   o << ")\n";
   o << "  final fill fraction   " << printf_string("%.4f", r.final_fill()) << " (mass check "
     << printf_string("%.4f", r.fill.empty() ? 0.0 : r.fill.back().mass_fraction) << ")\n";
@@ -475,7 +481,8 @@ std::string summary_table(const RunAnalysis& r) {
   }
   for (const auto& g : r.gates) {
     const double m = g.max_speed();
-    o << "  gate " << g.name << ": max normal speed " << (std::isfinite(m) ? printf_string("%.3g m/s", m) : std::string("n/a"))
+    o << "  gate " << g.name << ": max normal speed "
+      << (std::isfinite(m) ? printf_string("%.3g m/s", m) : std::string("n/a"))
       << " (critical " << printf_string("%.3g", r.critical_gate_velocity) << " m/s)";
     const double ta = g.time_above(r.times, r.critical_gate_velocity);
     if (std::isfinite(m) && m > r.critical_gate_velocity) o << " EXCEEDED, for " << printf_string("%.3g", ta) << " s";
@@ -483,7 +490,8 @@ std::string summary_table(const RunAnalysis& r) {
   }
   if (!r.late.empty()) {
     const auto& g = r.late.front();
-    o << "  last to fill          " << r.late.size() << " region(s); largest " << printf_string("%.4g ", g.volume * vscale) << vu
+    o << "  last to fill          " << r.late.size() << " region(s); largest "
+      << printf_string("%.4g ", g.volume * vscale) << vu
       << " at (" << printf_string("%.2f", g.centroid.x() * 1e3) << ", " << printf_string("%.2f", g.centroid.y() * 1e3);
     if (!d2) o << ", " << printf_string("%.2f", g.centroid.z() * 1e3);
     o << ") mm\n";
