@@ -10,10 +10,14 @@
 # - -fno-math-errno: std::sqrt may then be a plain instruction. With errno semantics GCC keeps a
 #   call for negative arguments, which is control flow it will not vectorise: the fused rate
 #   loop's `omp simd` pair loop stayed scalar (nothing here reads errno).
+# - -fno-trapping-math: lets GCC compute both sides of a select in a SIMD loop. Without it GCC
+#   sinks a division into the side that uses it and then will not if-convert the loop, since
+#   the division might trap: with AVX2 (no masked division) the pair loop stayed scalar, 1.5
+#   times slower in 3D (issue 18, 2026-12-20). Nothing here unmasks floating-point traps.
 # - -march=native for the build machine's vector width (AVX2/AVX-512 where present).
 #   LADLE_NATIVE=OFF for a portable binary.
 option(LADLE_NATIVE "Compile the solver's step for the build machine's CPU (-march=native)" ON)
-set(ladle_step_options -fno-math-errno)
+set(ladle_step_options -fno-math-errno -fno-trapping-math)
 if(LADLE_NATIVE)
   list(APPEND ladle_step_options -march=native)
 endif()

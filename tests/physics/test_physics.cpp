@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <array>
+#include <cstdio>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -92,96 +93,125 @@ TEST(FluidRates, StrainRateOfLinearShearAndUniformPressure) {
   EXPECT_LT(a[centre].norm(), 1e-9);
 }
 
-// The fused rate loop (packed pairs, padding, the static grids' stencil marks) computes what
-// the general two-pass loops compute, Morris viscosity and density diffusion included, with
-// fluid, ghost (some inactive) and wall sources; and the marks change no bit.
+// A block of fluid on a floor and against a wall, with two layers of ghosts (some inactive) and
+// Type I wall particles, ordered by cell as the solver keeps them, for the rate loops below.
+// `still`: a column of still water 0.3 m deep (hydrostatic density, velocities of 1 cm/s, the
+// sound speed of a casting case, 10 sqrt(2 g H)); otherwise random densities (±0.5 %) and
+// velocities (±1 m/s).
 template <int D>
-void fused_matches_general() {
-  const double dx = 0.01, h = 1.3 * dx;
-  CubicSpline k(h, D);
-  TaitEos eos{1000.0, 20.0};
-  std::mt19937 rng(5 + D);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int n_side = D == 2 ? 14 : 7;
-  const Vec3 lo(-4 * dx, -4 * dx, D == 3 ? -4 * dx : -h), hi(0.16, 0.16, D == 3 ? 0.11 : h);
+struct RateFixture {
   struct Set {
     std::vector<Vec3> x, v;
     std::vector<double> rho, p, m, inv_rho, p_rho2;
     std::vector<std::uint8_t> active;
     CellGrid grid;
   };
-  auto add = [&](Set& s, const Vec3& x, bool ghost) {
-    s.x.push_back(x);
-    s.v.emplace_back(u(rng), u(rng), D == 3 ? u(rng) : 0.0);
-    s.rho.push_back(1000.0 + 5.0 * u(rng));
-    s.p.push_back(eos.pressure(s.rho.back()));
-    s.m.push_back(1000.0 * std::pow(dx, D));
-    s.active.push_back(!ghost || u(rng) > -0.5);
-  };
+  double dx = 0.01, h = 1.3 * dx;
+  CubicSpline k{1.3 * 0.01, D};
   Set fluid, ghosts;
-  for (int kk = 0; kk < (D == 3 ? n_side : 1); ++kk)
-    for (int j = 0; j < n_side; ++j)
-      for (int i = 0; i < n_side; ++i) {
-        const Vec3 base((i + 0.5) * dx, (j + 0.5) * dx, D == 3 ? (kk + 0.5) * dx : 0.0);
-        add(fluid, base + 0.2 * dx * Vec3(u(rng), u(rng), D == 3 ? u(rng) : 0.0), false);
-      }
-  // Two ghost layers below the floor y = 0 and left of the wall x = 0.
-  for (int kk = 0; kk < (D == 3 ? n_side : 1); ++kk)
-    for (int j = -2; j < n_side; ++j)
-      for (int i = -2; i < n_side; ++i)
-        if (i < 0 || j < 0) add(ghosts, Vec3((i + 0.5) * dx, (j + 0.5) * dx, D == 3 ? (kk + 0.5) * dx : 0.0), true);
-  // Type I wall particles on the floor at dx/2; one fluid particle within r0 of it.
   std::vector<Vec3> walls;
-  for (int i = 0; i < 2 * n_side; ++i) walls.emplace_back((i + 0.5) * 0.5 * dx, 0.0, D == 3 ? 0.5 * dx : 0.0);
-  fluid.x[0] = Vec3(0.5 * 0.5 * dx + 0.001, 0.002, D == 3 ? 0.5 * dx : 0.0);
-  // Cell order, as the solver keeps it, then an identity order.
-  for (Set* s : {&fluid, &ghosts}) {
-    s->grid.configure(lo, hi, h, D, -1, 2);
-    s->grid.build(s->x);
-    const auto order = s->grid.order();
-    auto reorder = [&](auto& f) {
-      auto t = f;
-      for (size_t q = 0; q < order.size(); ++q) t[q] = f[order[q]];
-      f.swap(t);
-    };
-    reorder(s->x), reorder(s->v), reorder(s->rho), reorder(s->p), reorder(s->m), reorder(s->active);
-    s->grid.build(s->x);
-    for (size_t q = 0; q < s->x.size(); ++q) {
-      s->inv_rho.push_back(1.0 / s->rho[q]);
-      s->p_rho2.push_back(s->p[q] / (s->rho[q] * s->rho[q]));
-    }
-  }
   CellGrid wall_grid;
-  wall_grid.configure(lo, hi, h, D, -1, 1);
-  wall_grid.build(walls);
-  auto source = [](const Set& s, bool with_active) {
+  MomentumParameters mp;
+  DensityDiffusion diffusion;
+
+  explicit RateFixture(bool still) {
+    const double c0 = still ? 10.0 * std::sqrt(2 * 9.81 * 0.3) : 20.0;
+    TaitEos eos{1000.0, c0};
+    std::mt19937 rng(5 + D);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int n_side = D == 2 ? 14 : 7;
+    const double top = n_side * dx;
+    const Vec3 lo(-4 * dx, -4 * dx, D == 3 ? -4 * dx : -h), hi(0.16, 0.16, D == 3 ? 0.11 : h);
+    const double speed = still ? 0.01 : 1.0;
+    auto add = [&](Set& s, const Vec3& x, bool ghost) {
+      s.x.push_back(x);
+      s.v.emplace_back(speed * u(rng), speed * u(rng), D == 3 ? speed * u(rng) : 0.0);
+      // Still: rho0 (1 + g (depth below 0.3 m of head) / c0^2) from Tait's law, linearised.
+      const double depth = 0.3 - top + (top - x[1]);
+      s.rho.push_back(still ? 1000.0 * (1.0 + 9.81 * depth / (c0 * c0)) : 1000.0 + 5.0 * u(rng));
+      s.p.push_back(eos.pressure(s.rho.back()));
+      s.m.push_back(1000.0 * std::pow(dx, D));
+      s.active.push_back(!ghost || u(rng) > -0.5);
+    };
+    for (int kk = 0; kk < (D == 3 ? n_side : 1); ++kk)
+      for (int j = 0; j < n_side; ++j)
+        for (int i = 0; i < n_side; ++i) {
+          const Vec3 base((i + 0.5) * dx, (j + 0.5) * dx, D == 3 ? (kk + 0.5) * dx : 0.0);
+          add(fluid, base + 0.2 * dx * Vec3(u(rng), u(rng), D == 3 ? u(rng) : 0.0), false);
+        }
+    // Two ghost layers below the floor y = 0 and left of the wall x = 0.
+    for (int kk = 0; kk < (D == 3 ? n_side : 1); ++kk)
+      for (int j = -2; j < n_side; ++j)
+        for (int i = -2; i < n_side; ++i)
+          if (i < 0 || j < 0) add(ghosts, Vec3((i + 0.5) * dx, (j + 0.5) * dx, D == 3 ? (kk + 0.5) * dx : 0.0), true);
+    // Type I wall particles on the floor at dx/2; one fluid particle within r0 of it.
+    for (int i = 0; i < 2 * n_side; ++i) walls.emplace_back((i + 0.5) * 0.5 * dx, 0.0, D == 3 ? 0.5 * dx : 0.0);
+    fluid.x[0] = Vec3(0.5 * 0.5 * dx + 0.001, 0.002, D == 3 ? 0.5 * dx : 0.0);
+    // Cell order, as the solver keeps it, then an identity order.
+    for (Set* s : {&fluid, &ghosts}) {
+      s->grid.configure(lo, hi, h, D, -1, 2);
+      s->grid.build(s->x);
+      const auto order = s->grid.order();
+      auto reorder = [&](auto& f) {
+        auto t = f;
+        for (size_t q = 0; q < order.size(); ++q) t[q] = f[order[q]];
+        f.swap(t);
+      };
+      reorder(s->x), reorder(s->v), reorder(s->rho), reorder(s->p), reorder(s->m), reorder(s->active);
+      s->grid.build(s->x);
+      for (size_t q = 0; q < s->x.size(); ++q) {
+        s->inv_rho.push_back(1.0 / s->rho[q]);
+        s->p_rho2.push_back(s->p[q] / (s->rho[q] * s->rho[q]));
+      }
+    }
+    wall_grid.configure(lo, hi, h, D, -1, 1);
+    wall_grid.build(walls);
+    mp.gravity = Vec3(0, -9.81, 0);
+    mp.viscosity = 1e-3;
+    mp.sound_speed = c0;
+    mp.model = ViscosityModel::Morris;
+    mp.av = ArtificialViscosity{0.1, 0.0, h, 0.01 * h * h};
+    mp.lj = LennardJones{0.25 * dx, 20.0, 12.0, 4.0};
+    mp.eta2 = 0.01 * h * h;
+    diffusion = DensityDiffusion{2.0 * 0.1 * h * c0, 0.01 * h * h, 1000.0 * mp.gravity / (c0 * c0)};
+  }
+  static SphSource source(const Set& s, bool with_active) {
     return SphSource{&s.grid, s.x.data(), s.v.data(), s.rho.data(), s.p.data(), s.m.data(), nullptr,
                      with_active ? s.active.data() : nullptr, s.inv_rho.data(), s.p_rho2.data()};
-  };
-  std::array<SphSource, 2> sources{source(fluid, false), source(ghosts, true)};
-  SphTargets t{&fluid.grid, fluid.x.data(), fluid.v.data(), fluid.rho.data(), fluid.p.data(), fluid.m.data(), nullptr};
-  MomentumParameters mp;
-  mp.gravity = Vec3(0, -9.81, 0);
-  mp.viscosity = 1e-3;
-  mp.sound_speed = 20.0;
-  mp.model = ViscosityModel::Morris;
-  mp.av = ArtificialViscosity{0.1, 0.0, h, 0.01 * h * h};
-  mp.lj = LennardJones{0.25 * dx, 20.0, 12.0, 4.0};
-  mp.eta2 = 0.01 * h * h;
-  const DensityDiffusion diffusion{2.0 * 0.1 * h * 20.0, 0.01 * h * h, 1000.0 * mp.gravity / (20.0 * 20.0)};
-  const size_t n = fluid.x.size();
-  std::vector<double> drho_general(n), drho_fused(n), drho_marked(n);
-  std::vector<Vec3> a_general(n), a_fused(n), a_marked(n);
-  density_rate_and_strain(k, t, 0, n, sources, drho_general.data(), nullptr, diffusion);
-  acceleration(k, t, nullptr, 0, n, sources, &wall_grid, walls.data(), mp, a_general.data());
+  }
+  std::array<SphSource, 2> sources() const { return {source(fluid, false), source(ghosts, true)}; }
+  SphTargets targets() const {
+    return SphTargets{&fluid.grid, fluid.x.data(), fluid.v.data(), fluid.rho.data(), fluid.p.data(), fluid.m.data(),
+                      nullptr};
+  }
+  size_t size() const { return fluid.x.size(); }
+  template <class P>
+  void fused(std::vector<double>& drho, std::vector<Vec3>& a, ThreadPartition& partition) const {
+    drho.assign(size(), 0.0);
+    a.assign(size(), Vec3::Zero());
+    fused_rates<D, false, CubicSpline, 2, P>(k, targets(), 0, size(), sources(), &wall_grid, walls.data(), mp,
+                                             diffusion, drho.data(), a.data(), partition);
+  }
+};
+
+// The fused rate loop (packed pairs, padding, the static grids' stencil marks) computes what
+// the general two-pass loops compute, Morris viscosity and density diffusion included, with
+// fluid, ghost (some inactive) and wall sources; and the marks change no bit.
+template <int D>
+void fused_matches_general() {
+  RateFixture<D> fx(false);
+  const size_t n = fx.size();
+  std::vector<double> drho_general(n), drho_fused, drho_marked;
+  std::vector<Vec3> a_general(n), a_fused, a_marked;
+  density_rate_and_strain(fx.k, fx.targets(), 0, n, fx.sources(), drho_general.data(), nullptr, fx.diffusion);
+  acceleration(fx.k, fx.targets(), nullptr, 0, n, fx.sources(), &fx.wall_grid, fx.walls.data(), fx.mp,
+               a_general.data());
   ThreadPartition partition;
-  fused_rates<D, false>(k, t, 0, n, sources, &wall_grid, walls.data(), mp, diffusion, drho_fused.data(), a_fused.data(),
-                        partition);
-  ghosts.grid.mark_stencils_with_particles();
-  wall_grid.mark_stencils_with_particles();
+  fx.template fused<double>(drho_fused, a_fused, partition);
+  fx.ghosts.grid.mark_stencils_with_particles();
+  fx.wall_grid.mark_stencils_with_particles();
   partition.rebalance(omp_get_max_threads());  // the second call runs on a rebalanced split
-  fused_rates<D, false>(k, t, 0, n, sources, &wall_grid, walls.data(), mp, diffusion, drho_marked.data(), a_marked.data(),
-                        partition);
+  fx.template fused<double>(drho_marked, a_marked, partition);
   double a_scale = 0, drho_scale = 0;
   for (size_t i = 0; i < n; ++i) {
     a_scale = std::max(a_scale, a_general[i].norm());
@@ -196,5 +226,36 @@ void fused_matches_general() {
   }
 }
 
+// The mixed-precision loop (float pair terms) against the double one, on still water and on a
+// splashing state. The bounds are what matters to a step: an acceleration error far below
+// gravity, and a density-rate error that moves rho by far less than the 0.1 % of a weakly
+// compressible fluid's density noise in the CFL step h / c0.
+template <int D>
+void mixed_precision_error(bool still, double max_accel_error, double max_density_change) {
+  const RateFixture<D> fx(still);
+  ThreadPartition partition;
+  std::vector<double> drho_double, drho_mixed;
+  std::vector<Vec3> a_double, a_mixed;
+  fx.template fused<double>(drho_double, a_double, partition);
+  fx.template fused<float>(drho_mixed, a_mixed, partition);
+  double a_err = 0, drho_err = 0, a_scale = 0;
+  for (size_t i = 0; i < fx.size(); ++i) {
+    a_err = std::max(a_err, (a_mixed[i] - a_double[i]).norm());
+    a_scale = std::max(a_scale, a_double[i].norm());
+    drho_err = std::max(drho_err, std::abs(drho_mixed[i] - drho_double[i]));
+  }
+  ASSERT_GT(a_scale, 1.0);  // the loop did compute something
+  const double dt = 0.2 * fx.h / fx.mp.sound_speed;
+  std::printf("mixed precision, %dD %s: max |da| %.3g m/s2 (%.2g g), max |drho| error x dt / rho0 %.3g\n", D,
+              still ? "still water" : "splash", a_err, a_err / 9.81, drho_err * dt / 1000.0);
+  EXPECT_LT(a_err, max_accel_error * 9.81);
+  EXPECT_LT(drho_err * dt / 1000.0, max_density_change);
+}
+
 TEST(FluidRates, FusedLoopMatchesGeneralLoops2D) { fused_matches_general<2>(); }
 TEST(FluidRates, FusedLoopMatchesGeneralLoops3D) { fused_matches_general<3>(); }
+// Measured 2026-12-20: still water 8e-6 g and 2e-11 (2D), 1.1e-5 g and 3e-11 (3D); the splash
+// 6e-6 g and 4e-9. The bounds leave about ten times that.
+TEST(FluidRates, MixedPrecisionStillWater2D) { mixed_precision_error<2>(true, 1e-4, 5e-10); }
+TEST(FluidRates, MixedPrecisionStillWater3D) { mixed_precision_error<3>(true, 1e-4, 5e-10); }
+TEST(FluidRates, MixedPrecisionSplash3D) { mixed_precision_error<3>(false, 1e-4, 5e-8); }

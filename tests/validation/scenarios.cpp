@@ -36,6 +36,10 @@ SolverSettings base_settings(int dim, double dx, double rho0, double c, double m
   s.wall = wall;
   s.lj_r0 = 0.25 * dx;
   s.end_time = 1e9;
+  // The precision gate of issue 18: LADLE_PAIR_PRECISION=mixed|double runs every scenario with
+  // that rate loop (unset: the solver's default).
+  if (const char* precision = std::getenv("LADLE_PAIR_PRECISION"))
+    s.pair_precision = std::string(precision) == "mixed" ? PairPrecision::Mixed : PairPrecision::Double;
   return s;
 }
 

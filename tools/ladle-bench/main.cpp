@@ -4,7 +4,10 @@
 //
 //   ladle-bench                 # all cases
 //   ladle-bench 3d-1.73 2d-1.41 # selected cases; --steps N overrides the step count,
-//                               # --repeat N the runs per thread count (default 5, median)
+//                               # --repeat N the runs per thread count (default 5, median),
+//                               # --pair-precision double|mixed the rate loop's pair terms
+//                               # (default: the solver's), --threads 1|2 one thread count only
+//                               # (to run two binaries side by side, one on each core)
 //
 // The figures are printed; nothing fails on time.
 #include <omp.h>
@@ -42,7 +45,7 @@ struct Built {
   ImageGrid cavity;
 };
 
-Built build_case(const BenchCase& c) {
+Built build_case(const BenchCase& c, PairPrecision precision) {
   const double g = 9.81;
   test::BoxCase box;
   box.dimension = c.dimension;
@@ -62,6 +65,12 @@ Built build_case(const BenchCase& c) {
   s.lj_r0 = 0.25 * box.dx;
   s.alpha = 0.02;
   s.end_time = 1e9;
+  // The box is closed, so with the air model its whole air space would be one bubble: set up
+  // (a colour field over the tank) at every run and held in memory, while the step's cost is
+  // what these cases measure, as DualSPHysics' (which has no air). The air's cost is measured
+  // on the seed fill below, where the air matters.
+  s.air.model = AirModelChoice::None;
+  s.pair_precision = precision;
   box.support = 2 * s.h;
   Built b{s, test::make_box_particles(box), test::make_box_cavity(box)};
   return b;
@@ -86,19 +95,27 @@ void pair_statistics(const Simulation& sim, double& real, double& candidates) {
   gg.configure(lo, hi, 0.5 * support, s.dimension, -1, 2);
   fg.build(f.x);
   gg.build(gh.x);
+  // As the solver's rate loop: the stencil's cells that meet the support's ball.
+  const std::vector<std::uint32_t>& forder = fg.order();
+  const std::vector<std::uint32_t>& gorder = gg.order();
   double r = 0, c = 0;
 #pragma omp parallel for reduction(+ : r, c)
   for (size_t i = 0; i < f.size(); ++i) {
-    fg.for_each_candidate(f.x[i], [&](std::uint32_t j) {
-      c += 1;
-      const double d2 = (f.x[i] - f.x[j]).squaredNorm();
-      if (d2 < s2 && d2 > 0) r += 1;
+    fg.for_each_ball_range_of(fg.coords_of(f.x[i]), f.x[i], support, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t k = b; k < e; ++k) {
+        c += 1;
+        const double d2 = (f.x[i] - f.x[forder[k]]).squaredNorm();
+        if (d2 < s2 && d2 > 0) r += 1;
+      }
     });
-    gg.for_each_candidate(f.x[i], [&](std::uint32_t j) {
-      if (!gh.active[j]) return;
-      c += 1;
-      const double d2 = (f.x[i] - gh.x[j]).squaredNorm();
-      if (d2 < s2) r += 1;
+    gg.for_each_ball_range_of(gg.coords_of(f.x[i]), f.x[i], support, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t k = b; k < e; ++k) {
+        const std::uint32_t j = gorder[k];
+        if (!gh.active[j]) continue;
+        c += 1;
+        const double d2 = (f.x[i] - gh.x[j]).squaredNorm();
+        if (d2 < s2) r += 1;
+      }
     });
   }
   real = r;
@@ -171,19 +188,21 @@ Timing time_run(const Built& b, int threads, int steps, bool print_statistics) {
   return t;
 }
 
-void run_case(const BenchCase& c, int steps_override, int repeat) {
+void run_case(const BenchCase& c, int steps_override, int repeat, PairPrecision precision,
+              const std::vector<int>& thread_counts) {
   const int steps = steps_override > 0 ? steps_override : c.steps;
-  Built b = build_case(c);
-  std::printf("\n== %s: %dD dam break, %s, h = %.2f dx, %d steps, median of %d alternating runs ==\n", c.name.c_str(),
-              c.dimension, c.kernel == KernelChoice::CubicSpline ? "cubic spline" : "Wendland C2", c.h_ratio, steps,
-              repeat);
+  Built b = build_case(c, precision);
+  std::printf("\n== %s: %dD dam break, %s, h = %.2f dx, %s pair terms, %d steps, median of %d alternating runs ==\n",
+              c.name.c_str(), c.dimension, c.kernel == KernelChoice::CubicSpline ? "cubic spline" : "Wendland C2",
+              c.h_ratio, precision == PairPrecision::Mixed ? "mixed-precision" : "double", steps, repeat);
   // 1 and 2 threads alternate, so that a slow spell of the (shared, virtual) machine falls on
   // both; the median run of each is reported, as the anchor's median of three.
   std::vector<Timing> runs[3];
   for (int r = 0; r < repeat; ++r)
-    for (int threads : {1, 2}) runs[threads].push_back(time_run(b, threads, steps, r == 0 && threads == 1));
+    for (int threads : thread_counts)
+      runs[threads].push_back(time_run(b, threads, steps, r == 0 && threads == thread_counts.front()));
   double rate[3] = {0, 0, 0};
-  for (int threads : {1, 2}) {
+  for (int threads : thread_counts) {
     auto& v = runs[threads];
     std::sort(v.begin(), v.end(), [](const Timing& a, const Timing& b) { return a.wall < b.wall; });
     const Timing& t = v[v.size() / 2];
@@ -203,7 +222,7 @@ void run_case(const BenchCase& c, int steps_override, int repeat) {
                 100 * ph.sort / sum, 100 * ph.ghosts / sum, 100 * ph.rates / sum, 100 * ph.integrate / sum,
                 100 * ph.inlet / sum);
   }
-  std::printf("speed-up 2 threads / 1: %.2f (medians)\n", rate[2] / rate[1]);
+  if (thread_counts.size() == 2) std::printf("speed-up 2 threads / 1: %.2f (medians)\n", rate[2] / rate[1]);
 }
 
 }  // namespace
@@ -217,17 +236,33 @@ int main(int argc, char** argv) {
   };
   std::vector<std::string> wanted;
   int steps = 0, repeat = 5;
+  PairPrecision precision = SolverSettings{}.pair_precision;
+  std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--list")) { for (auto& c : cases) std::printf("%s\n", c.name.c_str()); return 0; }
+    else if (!std::strcmp(argv[i], "--pair-precision") && i + 1 < argc) {
+      const std::string p = argv[++i];
+      if (p != "double" && p != "mixed") {
+        std::fprintf(stderr, "ladle-bench: --pair-precision: expected double or mixed, got '%s'\n", p.c_str());
+        return 2;
+      }
+      precision = p == "mixed" ? PairPrecision::Mixed : PairPrecision::Double;
+    } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      const int n = std::atoi(argv[++i]);
+      if (n != 1 && n != 2) {
+        std::fprintf(stderr, "ladle-bench: --threads: expected 1 or 2, got '%s'\n", argv[i]);
+        return 2;
+      }
+      thread_counts = {n};
+    } else if (!std::strcmp(argv[i], "--list")) { for (auto& c : cases) std::printf("%s\n", c.name.c_str()); return 0; }
     else wanted.emplace_back(argv[i]);
   }
   std::printf("ladle-bench: particle-steps/s count fluid + ghost + wall particles (DualSPHysics counts fluid + boundary)\n");
   for (const auto& c : cases) {
     bool run = wanted.empty();
     for (auto& w : wanted) run = run || w == c.name;
-    if (run) run_case(c, steps, repeat);
+    if (run) run_case(c, steps, repeat, precision, thread_counts);
   }
   return 0;
 }

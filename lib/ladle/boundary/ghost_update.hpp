@@ -62,8 +62,10 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
   size_t count = 0;
   // Row ranges of the fluid grid: a point with no fluid in its stencil (most of a mold's
   // ghosts, most of the time) costs the cell starts only.
+  // Only the stencil's cells that meet the support's ball around the point.
   const int c = cell >= 0 ? cell : fluid.grid->cell_of(point);
-  fluid.grid->for_each_stencil_range_at(c, [&](std::uint32_t b, std::uint32_t e) {
+  fluid.grid->for_each_ball_range_of(fluid.grid->coords_of_cell(c), point, kernel.support(),
+                                     [&](std::uint32_t b, std::uint32_t e) {
     if (within.size() < count + (e - b)) within.resize(2 * (count + (e - b)));
     std::uint32_t* out = within.data();
     for (std::uint32_t k = b; k < e; ++k) {

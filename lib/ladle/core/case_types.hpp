@@ -48,6 +48,11 @@ enum class ShiftingChoice {
   None,     ///< the paper's scheme: particles move with their velocity only
   Fickian,  ///< Lind et al. (2012), with Skillen et al.'s (2013) coefficient A h |v| dt
 };
+/// The precision of the fused rate loop's pair terms (physics/fluid_rates.hpp, issue 18).
+enum class PairPrecision {
+  Double,  ///< every pair term in double
+  Mixed,   ///< pair terms in float from differences taken in double; sums, positions, time double
+};
 /// Where the initial fluid blocks start (integrate/relaxed_start.hpp).
 enum class InitialPacking {
   Relaxed,  ///< the mesher's lattice, relaxed to a packing with grad C = 0 before the first step

@@ -32,6 +32,7 @@ SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   s.initial_packing = c.initial_packing;
   s.shifting = c.shifting;
   s.shifting_coefficient = c.shifting_coefficient;
+  s.pair_precision = c.pair_precision;
   s.ghost_pressure = c.ghost_pressure;
   s.viscosity_model = c.viscosity_model;
   s.lj_r0 = c.lj_r0_ratio * c.dx;

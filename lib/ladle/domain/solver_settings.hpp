@@ -42,6 +42,7 @@ struct SolverSettings {
   Real density_diffusion = case_defaults().density_diffusion;
   ShiftingChoice shifting = case_defaults().shifting;
   Real shifting_coefficient = case_defaults().shifting_coefficient;
+  PairPrecision pair_precision = case_defaults().pair_precision;
   Real cfl = case_defaults().cfl;
   int periodic_axis = -1;
   Real periodic_lo = 0.0, periodic_hi = 0.0;  ///< m, along periodic_axis

@@ -86,6 +86,7 @@ class PhasedStepper final : public Stepper {
   DensityDiffusion diffusion_;
   GhostUpdateParameters gp_;
   bool fused_ = true;
+  bool mixed_pairs_ = false;  ///< the fused loop's pair terms in float (PairPrecision::Mixed)
   bool shifting_ = false;
   ShiftingParameters shift_;
   const WallGuard& guard_;
@@ -145,6 +146,7 @@ PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& g
   auto close = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
   fused_ = !s.needs_strain() && close(mp_.eta2, mp_.av.eta2) &&
            (diffusion_.coefficient == 0.0 || close(mp_.eta2, diffusion_.eta2));
+  mixed_pairs_ = fused_ && s.pair_precision == PairPrecision::Mixed;
 
   // Half-support cells with a 5^d stencil: about 1.7 (3D) / 1.4 (2D) times fewer candidates
   // than support-size cells with 3^d. The Lennard-Jones walls act only within r0 < h: cells
@@ -324,6 +326,11 @@ void PhasedStepper<Kernel, D, Periodic>::rates(Domain& dm) {
                             inlet_inv_rho_.data(), inlet_p_rho2_.data()};
   const std::array<SphSource, 3> sources{fluid_source(dm), ghost_src, inlet_src};
   const SphTargets ft{&fluid_grid_, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr};
+  if (mixed_pairs_) {
+    fused_rates<D, Periodic, Kernel, 3, float>(kernel_, ft, 0, f.size(), sources, &wall_grid_, dm.walls.x.data(), mp_,
+                                               diffusion_, f.drho.data(), f.a.data(), partition_);
+    return;
+  }
   if (fused_) {
     fused_rates<D, Periodic>(kernel_, ft, 0, f.size(), sources, &wall_grid_, dm.walls.x.data(), mp_, diffusion_,
                              f.drho.data(), f.a.data(), partition_);

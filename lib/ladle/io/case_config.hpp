@@ -61,6 +61,7 @@ struct CaseConfig {
   Real density_diffusion = 0.1;      ///< delta of Molteni & Colagrossi (2009), 0 disables
   ShiftingChoice shifting = ShiftingChoice::None;
   Real shifting_coefficient = 2.0;   ///< A of delta r = -A h |v| dt grad C
+  PairPrecision pair_precision = PairPrecision::Double;
   Real tension_limit = 0.1;          ///< largest fluid tension / (rho0 c^2 / 7); infinity = "none"
   Real stop_fill_fraction = 1.0;     ///< stop when the fluid volume reaches this share of the cavity
   int periodic_axis = -1;            ///< -1 none, else 0/1/2 in run coordinates

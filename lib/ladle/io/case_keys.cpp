@@ -216,6 +216,12 @@ std::vector<CaseKey> solver_keys() {
       {.section = "solver", .name = "shifting_coefficient", .range = KeyRange{.lo = 0, .hi = 10},
        .meaning = "A of the Fickian shift (Skillen et al. 2013 use 1 to 6)",
        .bind = member<&CaseConfig::shifting_coefficient>()},
+      {.section = "solver", .name = "pair_precision", .type = T::Choice,
+       .choices = {{"double", long(PairPrecision::Double)}, {"mixed", long(PairPrecision::Mixed)}},
+       .meaning = "precision of the pair terms of the rate loop: `double`, or `mixed` (float pair terms from "
+                  "differences taken in double; sums, positions and time in double; about 1.4 times faster in 3D; "
+                  "see docs/architecture.md). The strain-rate viscosity's loops are always double",
+       .bind = member<&CaseConfig::pair_precision>()},
       {.section = "solver", .name = "tension_limit", .type = T::NumberOrNone,
        .range = KeyRange{.lo = 0, .hi = kInf, .hi_open = true, .message = "must be a number >= 0 or \"none\""},
        .meaning = "the largest tension the fluid holds, as a fraction of p0 = ρ0 c²/7 (Eq. (11) is floored at "

@@ -3,6 +3,7 @@
 /// Cubic spline kernel, Eq. (3) of the seed paper (Cao, Zhou, Jiang 2015), after Liu & Liu (2003):
 ///   W(q) = alpha_d * { 2/3 - q^2 + q^3/2 (0 <= q < 1);  (2 - q)^3 / 6 (1 <= q < 2);  0 (q >= 2) }
 /// with q = r / h and alpha_d = 15 / (7 pi h^2) in 2D, 3 / (2 pi h^3) in 3D. Support radius 2h.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -31,14 +32,17 @@ struct CubicSpline {
   }
 
   /// (dW/dr) / r: multiply by x_ij to get grad_i W_ij. Finite at r = 0.
-  double grad_factor(double r) const {
-    const double q = r * inv_h;
-    if (q < 1.0) return alpha * inv_h * inv_h * (-2.0 + 1.5 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return r > 0 ? -alpha * inv_h * 0.5 * t * t / r : 0.0;
-    }
-    return 0.0;
+  /// Branch-free, so that a pair loop vectorises on any SIMD width: both pieces are computed
+  /// and one selected (the outer piece's division is unconditional, never speculated). T = float
+  /// serves the mixed-precision pair loop (physics/fluid_rates.hpp); the coefficients are
+  /// rounded to T once per call, which the loop hoists.
+  template <class T = double>
+  T grad_factor(T r) const {
+    const T ih = T(inv_h), q = r * ih;
+    const T inner = T(alpha) * ih * ih * (T(-2) + T(1.5) * q);
+    const T t = std::max(T(2) - q, T(0));
+    const T outer = T(-0.5) * T(alpha) * ih * t * t / std::max(r, T(1e-30));
+    return q < T(1) ? inner : outer;
   }
 };
 

@@ -3,6 +3,7 @@
 /// Wendland C2 kernel (Wendland 1995; normalisation as in Dehnen & Aly 2012, support 2h):
 ///   W(q) = alpha_d (1 - q/2)^4 (2q + 1), 0 <= q < 2, with alpha_d = 7/(4 pi h^2) in 2D and
 ///   21/(16 pi h^3) in 3D. An option beside the seed paper's cubic spline (no pairing instability).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -28,11 +29,13 @@ struct WendlandC2 {
   }
 
   /// (dW/dr) / r = alpha * (-5 q (1 - q/2)^3) / (h r) = -5 alpha (1 - q/2)^3 / h^2.
-  double grad_factor(double r) const {
-    const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    return -5.0 * alpha * t * t * t * inv_h * inv_h;
+  /// Branch-free (the factor (1 - q/2) is clamped at 0 beyond the support), so that a pair loop
+  /// vectorises; T = float serves the mixed-precision pair loop.
+  template <class T = double>
+  T grad_factor(T r) const {
+    const T ih = T(inv_h);
+    const T t = std::max(T(1) - T(0.5) * r * ih, T(0));
+    return T(-5) * T(alpha) * t * t * t * ih * ih;
   }
 };
 

@@ -6,6 +6,7 @@
 /// the fluid grid holds fluid only, so the cost follows the fluid, not the mold's size.
 ///
 /// A periodic axis wraps cells and displacements (minimum image).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -194,6 +195,60 @@ class CellGrid {
     if (e > b) f(b, e);
   }
 
+  /// As for_each_stencil_range_of, but clipped to the cells that meet the ball of `radius`
+  /// around `p` (whose cell is `c`): rows whose slab lies farther than `radius` from p are
+  /// skipped, and each row keeps only the x cells within the ball's chord at the row's nearest
+  /// distance. Every particle within `radius` of p is still visited, in the same order; with
+  /// half-size cells and a 5^3 stencil the candidates per real neighbour fall from 3.6 to about
+  /// 2.4 (issue 18). The border cells, which hold the clamped points outside the box, extend
+  /// to infinity. A periodic grid takes the whole stencil.
+  template <class F>
+  void for_each_ball_range_of(const std::array<int, 3>& c, const Vec3& p, double radius, F&& f) const {
+    if (periodic_axis_ >= 0) return for_each_stencil_range_of(c, f);
+    const RowSpan x = row_span(c[0]);
+    const double r2 = radius * radius;
+    // A thousandth of a cell of margin against rounding: never clips a cell that might hold a
+    // neighbour, at a negligible cost in candidates.
+    const double margin = 1e-3 * cell_size_;
+    auto slab_distance = [&](int i, int axis) {
+      const size_t ua = static_cast<size_t>(axis);
+      const double lower = lo_[axis] + i * cell_size_, upper = lower + cell_size_;
+      const double below = i == 0 ? 0.0 : lower - p[axis], above = i == dims_[ua] - 1 ? 0.0 : p[axis] - upper;
+      return std::max(0.0, std::max(below, above));
+    };
+    std::uint32_t b = 0, e = 0;
+    auto emit = [&](std::uint32_t rb, std::uint32_t re) {
+      if (rb == re) return;
+      if (rb == e) {
+        e = re;
+        return;
+      }
+      if (e > b) f(b, e);
+      b = rb;
+      e = re;
+    };
+    const int r = reach_;
+    const int kz0 = dimension_ == 3 ? -r : 0, kz1 = dimension_ == 3 ? r : 0;
+    for (int dk = kz0; dk <= kz1; ++dk) {
+      const int k = c[2] + dk;
+      if (k < 0 || k >= dims_[2]) continue;
+      const double dz = dimension_ == 3 ? slab_distance(k, 2) : 0.0;
+      for (int dj = -r; dj <= r; ++dj) {
+        const int j = c[1] + dj;
+        if (j < 0 || j >= dims_[1]) continue;
+        const double dy = slab_distance(j, 1);
+        const double rest = r2 - dy * dy - dz * dz;
+        if (rest < 0.0) continue;
+        const double chord = std::sqrt(rest) + margin;
+        const int i0 = std::max(x.i0, int(std::floor((p[0] - chord - lo_[0]) * inv_cell_)));
+        const int i1 = std::min(x.i1, int(std::floor((p[0] + chord - lo_[0]) * inv_cell_)));
+        if (i0 > i1) continue;
+        const int row = cell_index(0, j, k);
+        emit(start_[static_cast<size_t>(row + i0)], start_[static_cast<size_t>(row + i1 + 1)]);
+      }
+    }
+    if (e > b) f(b, e);
+  }
   /// Calls f(j) for every particle j in the stencil of `p` (candidates: test the distance).
   template <class F>
   void for_each_candidate(const Vec3& p, F&& f) const {

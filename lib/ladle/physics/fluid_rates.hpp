@@ -175,13 +175,15 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
 /// packed field by field, so that one SIMD loop runs over whole vectors with unit-stride loads
 /// (per-source lists, short in a fill, left most pairs to a scalar remainder and gathered every
 /// field by index). Grows when a target has more neighbours than ever before; never shrinks.
+/// P is the pair loop's precision (double, or float in the mixed-precision loop).
+template <class P>
 struct PackedPairs {
-  std::vector<double> d0, d1, d2, r2, v0, v1, v2, m, rho, inv_rho, p_rho2;
+  std::vector<P> d0, d1, d2, r2, v0, v1, v2, m, rho, inv_rho, p_rho2, rho_diff;
   size_t capacity() const { return d0.size(); }
   void reserve_pairs(size_t n) {
     if (n <= capacity()) return;
     const size_t grown = std::max(n, 2 * capacity());
-    for (auto* f : {&d0, &d1, &d2, &r2, &v0, &v1, &v2, &m, &rho, &inv_rho, &p_rho2}) f->resize(grown, 0.0);
+    for (auto* f : {&d0, &d1, &d2, &r2, &v0, &v1, &v2, &m, &rho, &inv_rho, &p_rho2, &rho_diff}) f->resize(grown, P(0));
   }
 };
 
@@ -195,18 +197,28 @@ struct PackedPairs {
 /// per source, their fields packed into one PackedPairs (padded to whole SIMD vectors with
 /// massless pairs), then one SIMD loop runs the physics on all of them.
 /// D is the dimension (the z components are skipped in 2D), Periodic selects the minimum image.
+/// P is the precision of the packed pairs and of the pair terms (issue 18): double, or float
+/// for the mixed-precision loop, which runs twice as many pairs per SIMD vector. In both, the
+/// candidate filter, the differences x_i - x_j, v_i - v_j and rho_j - rho_i (less its
+/// hydrostatic part) are taken in double and only then rounded to P, so that float carries
+/// small relative quantities (|x_ij| < 2h, never a position). Each SIMD lane sums its share of
+/// a target's pairs in P (about 20 pairs in 3D with 8 float lanes), and the lanes' total is
+/// added in double to the wall terms; positions and the time integration stay double.
+/// docs/architecture.md gives the error this leaves (tests/physics: FluidRates.MixedPrecision*).
 /// Targets are split among the threads by `partition`, which records the threads' times.
-template <int D, bool Periodic, class Kernel, size_t NS>
+template <int D, bool Periodic, class Kernel, size_t NS, class P = double>
 void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
                  const std::array<SphSource, NS>& sources, const CellGrid* wall_grid, const Vec3* wall_x,
                  const MomentumParameters& mp, DensityDiffusion diffusion, Real* drho_out, Vec3* a_out,
                  ThreadPartition& partition) {
-  constexpr size_t kLanes = 8;  // one AVX-512 vector of doubles; a multiple of narrower ones
-  const double support2 = kernel.support() * kernel.support();
+  constexpr size_t kLanes = 64 / sizeof(P);  // one AVX-512 vector of P; a multiple of narrower ones
+  const double support = kernel.support(), support2 = support * support;
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
   const double two_mu = mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0;
   const double eta2 = mp.eta2;
   const double av_alpha_c = mp.av.alpha * mp.sound_speed, av_beta = mp.av.beta, av_h = mp.av.h;
+  const P two_mu_p = P(two_mu), eta2_p = P(eta2);
+  const P av_alpha_c_p = P(av_alpha_c), av_beta_p = P(av_beta), av_h_p = P(av_h);
   const double hyd0 = diffusion.hydrostatic[0], hyd1 = diffusion.hydrostatic[1], hyd2 = diffusion.hydrostatic[2];
   const CellGrid& wg = *t.wrap_grid;
   const double period = wg.period();
@@ -222,7 +234,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
   {
     // Per thread, reused by all its targets and kept from step to step (no allocation per step).
     thread_local std::vector<std::uint32_t> nb;
-    thread_local PackedPairs pk;
+    thread_local PackedPairs<P> pk;
     if (nb.size() < 1024) nb.resize(1024);
     if (pk.capacity() < 1024) pk.reserve_pairs(1024);
     // Grids that share the first source's cells take the target's cell from it (computed once
@@ -261,10 +273,11 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
         if (s.empty()) continue;
         const std::array<int, 3> c = shares_cells[k] ? cell : s.grid->coords_of(t.x[i]);
         if (!s.grid->stencil_may_hold_particles_at(shares_cells[k] ? cell_index : s.grid->cell_index(c))) continue;
-        // 1. Candidates to real neighbours (0 < r < support), branch-free compaction.
+        // 1. Candidates (the cells that meet the support's ball) to real neighbours
+        // (0 < r < support), branch-free compaction.
         size_t count = 0;
         const double* sx = s.x[0].data();
-        s.grid->for_each_stencil_range_of(c, [&](std::uint32_t b, std::uint32_t e) {
+        s.grid->for_each_ball_range_of(c, t.x[i], support, [&](std::uint32_t b, std::uint32_t e) {
           if (nb.size() < count + (e - b)) nb.resize(2 * (count + (e - b)));
           std::uint32_t* out = nb.data();
           for (std::uint32_t j = b; j < e; ++j) {
@@ -273,17 +286,18 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
             double r2 = dd[0] * dd[0] + dd[1] * dd[1];
             if constexpr (D == 3) r2 += dd[2] * dd[2];
             out[count] = j;
-            count += (r2 < support2) & (r2 != 0.0) & (!s.active || s.active[j] != 0);
+            count += (r2 < support2) & (r2 > 0.0) & (!s.active || s.active[j] != 0);
           }
         });
         // 2. Their fields, packed after those of the sources before.
         if (packed + count + kLanes > pk.capacity()) pk.reserve_pairs(packed + count + kLanes);
         const std::uint32_t* nbp = nb.data();
         const double* sv = s.v[0].data();
-        double *pd0 = pk.d0.data() + packed, *pd1 = pk.d1.data() + packed, *pd2 = pk.d2.data() + packed;
-        double *pr2 = pk.r2.data() + packed, *pv0 = pk.v0.data() + packed, *pv1 = pk.v1.data() + packed;
-        double *pv2 = pk.v2.data() + packed, *pm = pk.m.data() + packed, *prho = pk.rho.data() + packed;
-        double *pinv = pk.inv_rho.data() + packed, *pprho2 = pk.p_rho2.data() + packed;
+        P *pd0 = pk.d0.data() + packed, *pd1 = pk.d1.data() + packed, *pd2 = pk.d2.data() + packed;
+        P *pr2 = pk.r2.data() + packed, *pv0 = pk.v0.data() + packed, *pv1 = pk.v1.data() + packed;
+        P *pv2 = pk.v2.data() + packed, *pm = pk.m.data() + packed, *prho = pk.rho.data() + packed;
+        P *pinv = pk.inv_rho.data() + packed, *pprho2 = pk.p_rho2.data() + packed;
+        P* prd = pk.rho_diff.data() + packed;
         const double *sm = s.m, *srho = s.rho, *sinv = s.inv_rho, *sprho2 = s.p_rho2;
 #pragma omp simd
         for (size_t q = 0; q < count; ++q) {
@@ -292,67 +306,80 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
           wrap(dd);
           double r2 = dd[0] * dd[0] + dd[1] * dd[1];
           if constexpr (D == 3) r2 += dd[2] * dd[2];
-          pd0[q] = dd[0];
-          pd1[q] = dd[1];
-          pr2[q] = r2;
-          pv0[q] = vi0 - sv[3 * j];
-          pv1[q] = vi1 - sv[3 * j + 1];
+          double drho_hydro = hyd0 * dd[0] + hyd1 * dd[1];
+          if constexpr (D == 3) drho_hydro += hyd2 * dd[2];
+          pd0[q] = P(dd[0]);
+          pd1[q] = P(dd[1]);
+          pr2[q] = P(r2);
+          pv0[q] = P(vi0 - sv[3 * j]);
+          pv1[q] = P(vi1 - sv[3 * j + 1]);
           if constexpr (D == 3) {
-            pd2[q] = dd[2];
-            pv2[q] = vi2 - sv[3 * j + 2];
+            pd2[q] = P(dd[2]);
+            pv2[q] = P(vi2 - sv[3 * j + 2]);
           }
-          pm[q] = sm[j];
-          prho[q] = srho[j];
-          pinv[q] = sinv[j];
-          pprho2[q] = sprho2[j];
+          pm[q] = P(sm[j]);
+          prho[q] = P(srho[j]);
+          pinv[q] = P(sinv[j]);
+          pprho2[q] = P(sprho2[j]);
+          prd[q] = P(srho[j] - rhoi + drho_hydro);
         }
         packed += count;
       }
       // Pad to whole vectors with massless pairs at r = h: every term carries m_j, so they add 0.
       for (; packed % kLanes; ++packed) {
-        pk.d0[packed] = 0.5 * kernel.support();
-        pk.d1[packed] = pk.d2[packed] = 0.0;
-        pk.r2[packed] = 0.25 * support2;
-        pk.v0[packed] = pk.v1[packed] = pk.v2[packed] = 0.0;
-        pk.m[packed] = 0.0;
-        pk.rho[packed] = rhoi;
-        pk.inv_rho[packed] = inv_rhoi;
-        pk.p_rho2[packed] = 0.0;
+        pk.d0[packed] = P(0.5 * kernel.support());
+        pk.d1[packed] = pk.d2[packed] = P(0);
+        pk.r2[packed] = P(0.25 * support2);
+        pk.v0[packed] = pk.v1[packed] = pk.v2[packed] = P(0);
+        pk.m[packed] = P(0);
+        pk.rho[packed] = P(rhoi);
+        pk.inv_rho[packed] = P(inv_rhoi);
+        pk.p_rho2[packed] = pk.rho_diff[packed] = P(0);
       }
-      // 3. The pair terms on all real neighbours.
+      // 3. The pair terms on all real neighbours, in P: each SIMD lane sums its pairs in P.
       {
-        const double *pd0 = pk.d0.data(), *pd1 = pk.d1.data(), *pd2 = pk.d2.data(), *pr2 = pk.r2.data();
-        const double *pv0 = pk.v0.data(), *pv1 = pk.v1.data(), *pv2 = pk.v2.data(), *pm = pk.m.data();
-        const double *prho = pk.rho.data(), *pinv = pk.inv_rho.data(), *pprho2 = pk.p_rho2.data();
-#pragma omp simd reduction(+ : drho, diffuse, acc0, acc1, acc2)
-        for (size_t q = 0; q < packed; ++q) {
-          const double dd0 = pd0[q], dd1 = pd1[q], dd2 = D == 3 ? pd2[q] : 0.0, r2 = pr2[q];
-          const double fac = kernel.grad_factor(std::sqrt(r2));
-          const double g0 = fac * dd0, g1 = fac * dd1, g2 = fac * dd2;
-          const double mj = pm[q], rhoj = prho[q], inv_rhoj = pinv[q];
-          const double vij0 = pv0[q], vij1 = pv1[q], vij2 = D == 3 ? pv2[q] : 0.0;
-          double vg = vij0 * g0 + vij1 * g1;
-          double dg = dd0 * g0 + dd1 * g1;
-          double xv = dd0 * vij0 + dd1 * vij1;
-          if constexpr (D == 3) {
-            vg += vij2 * g2;
-            dg += dd2 * g2;
-            xv += dd2 * vij2;
+        const P *pd0 = pk.d0.data(), *pd1 = pk.d1.data(), *pd2 = pk.d2.data(), *pr2 = pk.r2.data();
+        const P *pv0 = pk.v0.data(), *pv1 = pk.v1.data(), *pv2 = pk.v2.data(), *pm = pk.m.data();
+        const P *prho = pk.rho.data(), *pinv = pk.inv_rho.data(), *pprho2 = pk.p_rho2.data();
+        const P* prd = pk.rho_diff.data();
+        const P rhoi_p = P(rhoi), inv_rhoi_p = P(inv_rhoi), pi_r2_p = P(pi_r2);
+        P vdrho = 0, vdiffuse = 0, vacc0 = 0, vacc1 = 0, vacc2 = 0;
+        {
+#pragma omp simd reduction(+ : vdrho, vdiffuse, vacc0, vacc1, vacc2)
+          for (size_t q = 0; q < packed; ++q) {
+            const P dd0 = pd0[q], dd1 = pd1[q], dd2 = D == 3 ? pd2[q] : P(0), r2 = pr2[q];
+            const P fac = kernel.template grad_factor<P>(std::sqrt(r2));
+            const P g0 = fac * dd0, g1 = fac * dd1, g2 = fac * dd2;
+            const P mj = pm[q], rhoj = prho[q], inv_rhoj = pinv[q];
+            const P vij0 = pv0[q], vij1 = pv1[q], vij2 = D == 3 ? pv2[q] : P(0);
+            P vg = vij0 * g0 + vij1 * g1;
+            P dg = dd0 * g0 + dd1 * g1;
+            P xv = dd0 * vij0 + dd1 * vij1;
+            if constexpr (D == 3) {
+              vg += vij2 * g2;
+              dg += dd2 * g2;
+              xv += dd2 * vij2;
+            }
+            const P inv_r2e = P(1) / (r2 + eta2_p);
+            vdrho += mj * vg;  // -= m_j v_ji . g
+            vdiffuse -= prd[q] * dg * inv_r2e * (mj * inv_rhoj);
+            // Eq. (10): Pi_ij = (-alpha c phi + beta phi^2) / rho_mean where x_ij . v_ij < 0
+            // (computed for every pair and then selected: no division under a branch).
+            const P phi = av_h_p * xv * inv_r2e;
+            const P av = (-av_alpha_c_p * phi + av_beta_p * phi * phi) / (P(0.5) * (rhoi_p + rhoj));
+            const P pi_ij = xv < P(0) ? av : P(0);
+            const P fp = mj * (pi_r2_p + pprho2[q] + pi_ij);
+            const P fv = mj * two_mu_p * dg * inv_r2e * inv_rhoi_p * inv_rhoj;  // Morris et al. (1997)
+            vacc0 += fv * vij0 - fp * g0;
+            vacc1 += fv * vij1 - fp * g1;
+            if constexpr (D == 3) vacc2 += fv * vij2 - fp * g2;
           }
-          const double inv_r2e = 1.0 / (r2 + eta2);
-          drho += mj * vg;  // -= m_j v_ji . g
-          double drho_hydro = hyd0 * dd0 + hyd1 * dd1;
-          if constexpr (D == 3) drho_hydro += hyd2 * dd2;
-          diffuse -= (rhoj - rhoi + drho_hydro) * dg * inv_r2e * (mj * inv_rhoj);
-          // Eq. (10): Pi_ij = (-alpha c phi + beta phi^2) / rho_mean where x_ij . v_ij < 0.
-          const double phi = av_h * xv * inv_r2e;
-          const double pi_ij = xv < 0.0 ? (-av_alpha_c * phi + av_beta * phi * phi) / (0.5 * (rhoi + rhoj)) : 0.0;
-          const double fp = mj * (pi_r2 + pprho2[q] + pi_ij);
-          const double fv = mj * two_mu * dg * inv_r2e * inv_rhoi * inv_rhoj;  // Morris et al. (1997)
-          acc0 += fv * vij0 - fp * g0;
-          acc1 += fv * vij1 - fp * g1;
-          if constexpr (D == 3) acc2 += fv * vij2 - fp * g2;
         }
+        drho += double(vdrho);
+        diffuse += double(vdiffuse);
+        acc0 += double(vacc0);
+        acc1 += double(vacc1);
+        acc2 += double(vacc2);
       }
       const std::array<int, 3> wall_cell = wall_shares_cells ? cell : wall_grid ? wall_grid->coords_of(t.x[i]) : cell;
       if (wall_grid && !wall_grid->order().empty() &&
