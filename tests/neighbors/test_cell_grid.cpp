@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -149,6 +151,49 @@ TEST(CellGrid, StencilRangesVisitTheStencilsSlotsInOrder) {
                                          << " at (" << qx << ", " << qy << ")";
           }
       }
+}
+
+// The ball-clipped ranges (issue 18) keep every particle of the stencil within the radius, in
+// the stencil's order, and drop only particles beyond it: at both reaches (radius = reach
+// cells), with points inside and outside the box (a point outside is clamped into a border
+// cell; so are some particles here), and with fewer candidates than the whole stencil.
+TEST(CellGrid, BallRangesKeepEveryNeighbourInOrder) {
+  for (int dim : {2, 3})
+    for (int reach : {1, 2}) {
+      RandomGrid rg(dim, reach, -1, 900, unsigned(31 + dim + reach));
+      // Particles outside the box, clamped into the border cells.
+      rg.x[0] = Vec3(-0.05, 0.5, dim == 3 ? 0.5 : 0.0);
+      rg.x[1] = Vec3(0.5, 1.04, dim == 3 ? -0.03 : 0.0);
+      rg.x[2] = Vec3(1.02, -0.01, dim == 3 ? 1.05 : 0.0);
+      rg.grid.build(rg.x);
+      const CellGrid& grid = rg.grid;
+      const double radius = reach * grid.cell_size();
+      size_t stencil_total = 0, ball_total = 0;
+      for (double qx = -0.04; qx < 1.05; qx += 0.061)
+        for (double qy = -0.03; qy < 1.05; qy += 0.083) {
+          const Vec3 q(qx, qy, dim == 3 ? 1.1 * qx - 0.05 : 0.0);
+          std::vector<uint32_t> near_in_stencil, ball;
+          grid.for_each_stencil_range(q, [&](uint32_t b, uint32_t e) {
+            stencil_total += e - b;
+            for (uint32_t s = b; s < e; ++s)
+              if ((rg.x[grid.order()[s]] - q).norm() < radius) near_in_stencil.push_back(s);
+          });
+          grid.for_each_ball_range_of(grid.coords_of(q), q, radius, [&](uint32_t b, uint32_t e) {
+            ball_total += e - b;
+            for (uint32_t s = b; s < e; ++s)
+              if ((rg.x[grid.order()[s]] - q).norm() < radius) ball.push_back(s);
+          });
+          if (ball != near_in_stencil) {
+            for (uint32_t s : near_in_stencil)
+              if (std::find(ball.begin(), ball.end(), s) == ball.end()) {
+                const Vec3& xp = rg.x[grid.order()[s]];
+                std::printf("missing slot %u at (%g, %g, %g), cell %d\n", s, xp[0], xp[1], xp[2], grid.cell_of(xp));
+              }
+          }
+          ASSERT_EQ(ball, near_in_stencil) << "dim " << dim << " reach " << reach << " at (" << qx << ", " << qy << ")";
+        }
+      EXPECT_LT(double(ball_total), 0.9 * double(stencil_total)) << "dim " << dim << " reach " << reach;
+    }
 }
 
 // The stencil marks the ghost update uses to skip dry ghosts are exact: a query's stencil is

@@ -78,7 +78,8 @@ Built build_case(const BenchCase& c, PairPrecision precision) {
 
 /// Candidate pairs (5^d stencil of h cells, as the solver) and real pairs (r < 2h) of the fluid targets
 /// against fluid and active ghosts, counted outside the solver so any solver version compares.
-void pair_statistics(const Simulation& sim, double& real, double& candidates) {
+/// `ghost_real`: the real pairs whose source is a ghost (the boundary's share of the pair loop).
+void pair_statistics(const Simulation& sim, double& real, double& candidates, double& ghost_real) {
   const auto& f = sim.fluid();
   const auto& gh = sim.ghosts();
   const auto& s = sim.settings();
@@ -98,8 +99,8 @@ void pair_statistics(const Simulation& sim, double& real, double& candidates) {
   // As the solver's rate loop: the stencil's cells that meet the support's ball.
   const std::vector<std::uint32_t>& forder = fg.order();
   const std::vector<std::uint32_t>& gorder = gg.order();
-  double r = 0, c = 0;
-#pragma omp parallel for reduction(+ : r, c)
+  double r = 0, c = 0, rg = 0;
+#pragma omp parallel for reduction(+ : r, c, rg)
   for (size_t i = 0; i < f.size(); ++i) {
     fg.for_each_ball_range_of(fg.coords_of(f.x[i]), f.x[i], support, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t k = b; k < e; ++k) {
@@ -114,12 +115,13 @@ void pair_statistics(const Simulation& sim, double& real, double& candidates) {
         if (!gh.active[j]) continue;
         c += 1;
         const double d2 = (f.x[i] - gh.x[j]).squaredNorm();
-        if (d2 < s2) r += 1;
+        if (d2 < s2) r += 1, rg += 1;
       }
     });
   }
   real = r;
   candidates = c;
+  ghost_real = rg;
 }
 
 template <class T>
@@ -175,11 +177,15 @@ Timing time_run(const Built& b, int threads, int steps, bool print_statistics) {
   t.fluid = nf;
   t.total = nf + ng + nw;
   if (print_statistics) {
-    double real = 0, cand = 0;
-    pair_statistics(sim, real, cand);
-    std::printf("particles: %zu (fluid %zu, ghost %zu, wall %zu)\n", t.total, nf, ng, nw);
-    std::printf("pairs per step: real %.4g (%.1f per fluid particle), candidates tested %.4g (%.2f per real pair)\n",
-                real, real / double(nf), cand, cand / real);
+    double real = 0, cand = 0, ghost_real = 0;
+    pair_statistics(sim, real, cand, ghost_real);
+    size_t active_ghosts = 0;
+    for (std::uint8_t a : sim.ghosts().active) active_ghosts += a != 0;
+    std::printf("particles: %zu (fluid %zu, ghost %zu of which %zu active, wall %zu)\n", t.total, nf, ng,
+                active_ghosts, nw);
+    std::printf("pairs per step: real %.4g (%.1f per fluid particle; %.1f %% of them with a ghost), candidates "
+                "tested %.4g (%.2f per real pair)\n",
+                real, real / double(nf), 100 * ghost_real / real, cand, cand / real);
     std::printf("memory: solver %.0f B/particle (particle arrays %.0f, grids and scratch included); peak RSS %.0f "
                 "B/particle (whole process: the mesh and cavity image of the setup included)\n",
                 double(sim.memory_bytes()) / double(t.total), particle_bytes(sim) / double(t.total),

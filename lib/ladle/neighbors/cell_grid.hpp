@@ -173,17 +173,7 @@ class CellGrid {
   template <class F>
   void for_each_stencil_range_of(const std::array<int, 3>& c, F&& f) const {
     const RowSpan x = row_span(c[0]);
-    std::uint32_t b = 0, e = 0;
-    auto emit = [&](std::uint32_t rb, std::uint32_t re) {
-      if (rb == re) return;
-      if (rb == e) {
-        e = re;
-        return;
-      }
-      if (e > b) f(b, e);
-      b = rb;
-      e = re;
-    };
+    RangeMerger<F> emit{f};
     auto cells = [&](int row, int lo, int hi) {
       emit(start_[static_cast<size_t>(row + lo)], start_[static_cast<size_t>(row + hi + 1)]);
     };
@@ -192,7 +182,7 @@ class CellGrid {
       cells(row, x.i0, x.i1);
       if (x.seam() && !x.seam_first) cells(row, x.wrap_lo, x.wrap_hi);
     });
-    if (e > b) f(b, e);
+    emit.finish();
   }
 
   /// As for_each_stencil_range_of, but clipped to the cells that meet the ball of `radius`
@@ -216,17 +206,7 @@ class CellGrid {
       const double below = i == 0 ? 0.0 : lower - p[axis], above = i == dims_[ua] - 1 ? 0.0 : p[axis] - upper;
       return std::max(0.0, std::max(below, above));
     };
-    std::uint32_t b = 0, e = 0;
-    auto emit = [&](std::uint32_t rb, std::uint32_t re) {
-      if (rb == re) return;
-      if (rb == e) {
-        e = re;
-        return;
-      }
-      if (e > b) f(b, e);
-      b = rb;
-      e = re;
-    };
+    RangeMerger<F> emit{f};
     const int r = reach_;
     const int kz0 = dimension_ == 3 ? -r : 0, kz1 = dimension_ == 3 ? r : 0;
     for (int dk = kz0; dk <= kz1; ++dk) {
@@ -240,14 +220,17 @@ class CellGrid {
         const double rest = r2 - dy * dy - dz * dz;
         if (rest < 0.0) continue;
         const double chord = std::sqrt(rest) + margin;
-        const int i0 = std::max(x.i0, int(std::floor((p[0] - chord - lo_[0]) * inv_cell_)));
-        const int i1 = std::min(x.i1, int(std::floor((p[0] + chord - lo_[0]) * inv_cell_)));
+        // The chord's cells, clamped as coords_of clamps (the border cells reach to infinity),
+        // within the stencil's.
+        auto x_cell = [&](double at) { return std::clamp(int(std::floor((at - lo_[0]) * inv_cell_)), 0, dims_[0] - 1); };
+        const int i0 = std::max(x.i0, x_cell(p[0] - chord));
+        const int i1 = std::min(x.i1, x_cell(p[0] + chord));
         if (i0 > i1) continue;
         const int row = cell_index(0, j, k);
         emit(start_[static_cast<size_t>(row + i0)], start_[static_cast<size_t>(row + i1 + 1)]);
       }
     }
-    if (e > b) f(b, e);
+    emit.finish();
   }
   /// Calls f(j) for every particle j in the stencil of `p` (candidates: test the distance).
   template <class F>
@@ -259,6 +242,26 @@ class CellGrid {
   }
 
  private:
+  /// Passes the ranges [b, e) of a stencil walk on to f, skipping empty ones and joining those
+  /// that meet in memory; finish() passes the last.
+  template <class F>
+  struct RangeMerger {
+    F& f;
+    std::uint32_t b = 0, e = 0;
+    void operator()(std::uint32_t rb, std::uint32_t re) {
+      if (rb == re) return;
+      if (rb == e) {
+        e = re;
+        return;
+      }
+      if (e > b) f(b, e);
+      b = rb;
+      e = re;
+    }
+    void finish() {
+      if (e > b) f(b, e);
+    }
+  };
   /// The x cells of a stencil row around x cell i: [i0, i1], clamped to the grid, and where a
   /// periodic x wraps, a second interval [wrap_lo, wrap_hi] across the seam, which the stencil
   /// visits first when it lies left of x = 0.

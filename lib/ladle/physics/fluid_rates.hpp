@@ -211,7 +211,13 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
                  const std::array<SphSource, NS>& sources, const CellGrid* wall_grid, const Vec3* wall_x,
                  const MomentumParameters& mp, DensityDiffusion diffusion, Real* drho_out, Vec3* a_out,
                  ThreadPartition& partition) {
-  constexpr size_t kLanes = 64 / sizeof(P);  // one AVX-512 vector of P; a multiple of narrower ones
+  // Pairs are padded to whole vectors of the build's SIMD width: with float on AVX2, padding
+  // to 16 would leave 2D's 20 pairs a target in 32 slots (the mixed loop ran 5 % slower).
+#if defined(__AVX512F__)
+  constexpr size_t kLanes = 64 / sizeof(P);
+#else
+  constexpr size_t kLanes = 32 / sizeof(P);
+#endif
   const double support = kernel.support(), support2 = support * support;
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
   const double two_mu = mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0;
