@@ -11,6 +11,8 @@ namespace ladle {
 
 void CellGrid::configure(const Vec3& lo, const Vec3& hi, double cell_size, int dimension, int periodic_axis,
                          int reach) {
+  // BallSpans holds the rows of a reach of at most 2 (every grid of the solver has 1 or 2).
+  if (reach < 1 || reach > 2) throw std::invalid_argument("CellGrid: the stencil's reach must be 1 or 2");
   dimension_ = dimension;
   reach_ = reach;
   periodic_axis_ = periodic_axis;

@@ -195,6 +195,22 @@ class CellGrid {
   template <class F>
   void for_each_ball_range_of(const std::array<int, 3>& c, const Vec3& p, double radius, F&& f) const {
     if (periodic_axis_ >= 0) return for_each_stencil_range_of(c, f);
+    BallSpans spans;
+    ball_spans(c, p, radius, spans);
+    for_each_span_range(spans, f);
+  }
+  /// The cells of a stencil row that meet a ball: [first, last], cell indices.
+  struct CellSpan {
+    int first, last;
+  };
+  /// At most one span per stencil row: (2 reach + 1)^2 rows in 3D, reach <= 2.
+  struct BallSpans {
+    std::array<CellSpan, 25> span;
+    int count = 0;
+  };
+  /// The spans of for_each_ball_range_of (no periodic axis), computed once for every grid with
+  /// the same cells (same_cells), whose ranges for_each_span_range then reads.
+  void ball_spans(const std::array<int, 3>& c, const Vec3& p, double radius, BallSpans& out) const {
     const RowSpan x = row_span(c[0]);
     const double r2 = radius * radius;
     // A thousandth of a cell of margin against rounding: never clips a cell that might hold a
@@ -206,7 +222,9 @@ class CellGrid {
       const double below = i == 0 ? 0.0 : lower - p[axis], above = i == dims_[ua] - 1 ? 0.0 : p[axis] - upper;
       return std::max(0.0, std::max(below, above));
     };
-    RangeMerger<F> emit{f};
+    // The chord's cells, clamped as coords_of clamps (the border cells reach to infinity).
+    auto x_cell = [&](double at) { return std::clamp(int(std::floor((at - lo_[0]) * inv_cell_)), 0, dims_[0] - 1); };
+    out.count = 0;
     const int r = reach_;
     const int kz0 = dimension_ == 3 ? -r : 0, kz1 = dimension_ == 3 ? r : 0;
     for (int dk = kz0; dk <= kz1; ++dk) {
@@ -220,15 +238,21 @@ class CellGrid {
         const double rest = r2 - dy * dy - dz * dz;
         if (rest < 0.0) continue;
         const double chord = std::sqrt(rest) + margin;
-        // The chord's cells, clamped as coords_of clamps (the border cells reach to infinity),
-        // within the stencil's.
-        auto x_cell = [&](double at) { return std::clamp(int(std::floor((at - lo_[0]) * inv_cell_)), 0, dims_[0] - 1); };
         const int i0 = std::max(x.i0, x_cell(p[0] - chord));
         const int i1 = std::min(x.i1, x_cell(p[0] + chord));
         if (i0 > i1) continue;
         const int row = cell_index(0, j, k);
-        emit(start_[static_cast<size_t>(row + i0)], start_[static_cast<size_t>(row + i1 + 1)]);
+        out.span[static_cast<size_t>(out.count++)] = CellSpan{row + i0, row + i1};
       }
+    }
+  }
+  /// Calls f(begin, end) for the slots of the spans' cells, merged as for_each_stencil_range_of.
+  template <class F>
+  void for_each_span_range(const BallSpans& spans, F&& f) const {
+    RangeMerger<F> emit{f};
+    for (int q = 0; q < spans.count; ++q) {
+      const CellSpan& cs = spans.span[static_cast<size_t>(q)];
+      emit(start_[static_cast<size_t>(cs.first)], start_[static_cast<size_t>(cs.last + 1)]);
     }
     emit.finish();
   }

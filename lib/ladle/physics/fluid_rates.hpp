@@ -241,6 +241,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
     // Per thread, reused by all its targets and kept from step to step (no allocation per step).
     thread_local std::vector<std::uint32_t> nb;
     thread_local PackedPairs<P> pk;
+    CellGrid::BallSpans spans;
     if (nb.size() < 1024) nb.resize(1024);
     if (pk.capacity() < 1024) pk.reserve_pairs(1024);
     // Grids that share the first source's cells take the target's cell from it (computed once
@@ -254,6 +255,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       shares_cells[k] = sources[k].grid->same_cells(*first_grid);
     }
     const bool wall_shares_cells = first_grid && wall_grid && wall_grid->same_cells(*first_grid);
+    const bool walk_spans = !Periodic && first_grid && first_grid->periodic_axis() < 0;
     // Each thread takes its contiguous share of the targets (the solver's other loops keep
     // the same split, so they read what this thread wrote) and reports its time, from which
     // the partition balances the next step. Each target's sums run in a fixed order whatever
@@ -274,6 +276,9 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       size_t packed = 0;
       const std::array<int, 3> cell = first_grid ? first_grid->coords_of(t.x[i]) : std::array<int, 3>{0, 0, 0};
       const int cell_index = first_grid ? first_grid->cell_index(cell) : 0;
+      // The ball's cell spans, once per target for every source that shares the first grid's
+      // cells (no periodic axis: there the whole stencil is walked).
+      bool have_spans = false;
       for (size_t k = 0; k < NS; ++k) {
         const SphSource& s = sources[k];
         if (s.empty()) continue;
@@ -283,7 +288,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
         // (0 < r < support), branch-free compaction.
         size_t count = 0;
         const double* sx = s.x[0].data();
-        s.grid->for_each_ball_range_of(c, t.x[i], support, [&](std::uint32_t b, std::uint32_t e) {
+        auto filter = [&](std::uint32_t b, std::uint32_t e) {
           if (nb.size() < count + (e - b)) nb.resize(2 * (count + (e - b)));
           std::uint32_t* out = nb.data();
           for (std::uint32_t j = b; j < e; ++j) {
@@ -294,7 +299,14 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
             out[count] = j;
             count += (r2 < support2) & (r2 > 0.0) & (!s.active || s.active[j] != 0);
           }
-        });
+        };
+        if (walk_spans && shares_cells[k]) {
+          if (!have_spans) first_grid->ball_spans(cell, t.x[i], support, spans);
+          have_spans = true;
+          s.grid->for_each_span_range(spans, filter);
+        } else {
+          s.grid->for_each_ball_range_of(c, t.x[i], support, filter);
+        }
         // 2. Their fields, packed after those of the sources before.
         if (packed + count + kLanes > pk.capacity()) pk.reserve_pairs(packed + count + kLanes);
         const std::uint32_t* nbp = nb.data();
