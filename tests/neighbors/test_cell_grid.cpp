@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <algorithm>
-#include <cstdio>
 #include <random>
 #include <set>
 
@@ -183,13 +181,6 @@ TEST(CellGrid, BallRangesKeepEveryNeighbourInOrder) {
             for (uint32_t s = b; s < e; ++s)
               if ((rg.x[grid.order()[s]] - q).norm() < radius) ball.push_back(s);
           });
-          if (ball != near_in_stencil) {
-            for (uint32_t s : near_in_stencil)
-              if (std::find(ball.begin(), ball.end(), s) == ball.end()) {
-                const Vec3& xp = rg.x[grid.order()[s]];
-                std::printf("missing slot %u at (%g, %g, %g), cell %d\n", s, xp[0], xp[1], xp[2], grid.cell_of(xp));
-              }
-          }
           ASSERT_EQ(ball, near_in_stencil) << "dim " << dim << " reach " << reach << " at (" << qx << ", " << qy << ")";
         }
       EXPECT_LT(double(ball_total), 0.9 * double(stencil_total)) << "dim " << dim << " reach " << reach;

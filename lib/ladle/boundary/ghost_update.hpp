@@ -60,9 +60,9 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
   std::vector<std::uint32_t> local;
   std::vector<std::uint32_t>& within = scratch ? *scratch : local;
   size_t count = 0;
-  // Row ranges of the fluid grid: a point with no fluid in its stencil (most of a mold's
-  // ghosts, most of the time) costs the cell starts only.
-  // Only the stencil's cells that meet the support's ball around the point.
+  // Row ranges of the fluid grid's cells that meet the support's ball around the point: a
+  // point with no fluid in its stencil (most of a mold's ghosts, most of the time) costs the
+  // cell starts only.
   const int c = cell >= 0 ? cell : fluid.grid->cell_of(point);
   fluid.grid->for_each_ball_range_of(fluid.grid->coords_of_cell(c), point, kernel.support(),
                                      [&](std::uint32_t b, std::uint32_t e) {

@@ -220,11 +220,9 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
 #endif
   const double support = kernel.support(), support2 = support * support;
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
-  const double two_mu = mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0;
-  const double eta2 = mp.eta2;
-  const double av_alpha_c = mp.av.alpha * mp.sound_speed, av_beta = mp.av.beta, av_h = mp.av.h;
-  const P two_mu_p = P(two_mu), eta2_p = P(eta2);
-  const P av_alpha_c_p = P(av_alpha_c), av_beta_p = P(av_beta), av_h_p = P(av_h);
+  // The pair terms' constants, in the pair loop's precision.
+  const P two_mu_p = P(mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0), eta2_p = P(mp.eta2);
+  const P av_alpha_c_p = P(mp.av.alpha * mp.sound_speed), av_beta_p = P(mp.av.beta), av_h_p = P(mp.av.h);
   const double hyd0 = diffusion.hydrostatic[0], hyd1 = diffusion.hydrostatic[1], hyd2 = diffusion.hydrostatic[2];
   const CellGrid& wg = *t.wrap_grid;
   const double period = wg.period();
@@ -278,7 +276,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       const int cell_index = first_grid ? first_grid->cell_index(cell) : 0;
       // The ball's cell spans, once per target for every source that shares the first grid's
       // cells (no periodic axis: there the whole stencil is walked).
-      bool have_spans = false;
+      if (walk_spans) first_grid->ball_spans(cell, t.x[i], support, spans);
       for (size_t k = 0; k < NS; ++k) {
         const SphSource& s = sources[k];
         if (s.empty()) continue;
@@ -300,13 +298,8 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
             count += (r2 < support2) & (r2 > 0.0) & (!s.active || s.active[j] != 0);
           }
         };
-        if (walk_spans && shares_cells[k]) {
-          if (!have_spans) first_grid->ball_spans(cell, t.x[i], support, spans);
-          have_spans = true;
-          s.grid->for_each_span_range(spans, filter);
-        } else {
-          s.grid->for_each_ball_range_of(c, t.x[i], support, filter);
-        }
+        if (walk_spans && shares_cells[k]) s.grid->for_each_span_range(spans, filter);
+        else s.grid->for_each_ball_range_of(c, t.x[i], support, filter);
         // 2. Their fields, packed after those of the sources before.
         if (packed + count + kLanes > pk.capacity()) pk.reserve_pairs(packed + count + kLanes);
         const std::uint32_t* nbp = nb.data();
