@@ -4,6 +4,8 @@
 // and that the deep-inside lookup changes no answer.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>  // cross products
+
 #include "ladle/boundary/wall_guard.hpp"
 
 using namespace ladle;
@@ -39,7 +41,12 @@ WallGuardGeometry geometry() {
 
 TEST(WallGuard, SamplesTheSignedDistance) {
   const WallGuard guard(geometry(), floor_image());
-  for (double y : {-0.004, 0.0, 0.0123, 0.05}) EXPECT_NEAR(guard.signed_distance(Vec3(0.01, y, 0)), y, 1e-12);
+  // Within 3 dx of the wall the image's own samples; farther, its tile's bound: below the
+  // truth, above 3 dx (wall_guard.hpp, TiledDistance).
+  for (double y : {-0.004, 0.0, 0.0123, 0.02}) EXPECT_NEAR(guard.signed_distance(Vec3(0.01, y, 0)), y, 1e-12);
+  const double far = guard.signed_distance(Vec3(0.01, 0.05, 0));
+  EXPECT_LE(far, 0.05);
+  EXPECT_GE(far, 3 * kDx);
   EXPECT_LT(guard.signed_distance(Vec3(0.5, 0.0, 0)), -1e299) << "outside the image: outside the mold";
   const WallGuard no_image(geometry(), std::nullopt);
   EXPECT_GT(no_image.signed_distance(Vec3(0, -1, 0)), 1e299);
@@ -108,4 +115,80 @@ TEST(WallGuard, DeepInsideLookupChangesNoAnswer) {
       put_back += a == WallContact::PutBack;
     }
   EXPECT_GT(put_back, 100);
+}
+
+namespace {
+
+/// Signed distance to the tilted plane n.p = 0 (positive on n's side) over a 3D box, at dx/2.
+const Vec3 kTilted = Vec3(0.3, 1.0, 0.2).normalized();
+
+DistanceImage tilted_image() {
+  DistanceImage d;
+  d.spacing = 0.5 * kDx;
+  d.origin = Vec3(-0.1, -0.05, -0.05);
+  d.cells = {41, 42, 21};  // not multiples of the tile: the last tiles are partial
+  d.values.resize(size_t(41 * 42 * 21));
+  for (int k = 0; k < 21; ++k)
+    for (int j = 0; j < 42; ++j)
+      for (int i = 0; i < 41; ++i)
+        d.values[size_t(d.index(i, j, k))] = kTilted.dot(d.origin + d.spacing * Vec3(i + 0.5, j + 0.5, k + 0.5));
+  return d;
+}
+
+}  // namespace
+
+// Tiles far from the surface keep one bound: every sample within 3 dx of the surface is the
+// image's own, the others keep their sign and never exceed the truth's magnitude.
+TEST(TiledDistance, KeepsTheSamplesNearTheSurfaceAndBoundsTheRest) {
+  const DistanceImage image = tilted_image();
+  const TiledDistance tiled(image, 3 * kDx);
+  EXPECT_EQ(tiled.tiles(), size_t(11 * 11 * 6));
+  EXPECT_GT(tiled.stored_tiles(), 0u);
+  EXPECT_LT(tiled.stored_tiles(), tiled.tiles() * 6 / 10) << "most of the box is far from the plane";
+  for (int k = 0; k < 21; ++k)
+    for (int j = 0; j < 42; ++j)
+      for (int i = 0; i < 41; ++i) {
+        const double truth = image.values[size_t(image.index(i, j, k))], got = tiled.at(i, j, k);
+        if (std::abs(truth) < 3 * kDx) {
+          ASSERT_EQ(got, truth) << i << " " << j << " " << k;
+        } else {
+          ASSERT_EQ(got > 0, truth > 0);
+          ASSERT_LE(std::abs(got), std::abs(truth));
+          ASSERT_GE(std::abs(got), 3 * kDx);
+        }
+      }
+}
+
+// The guard on the tiled image answers as the plane says: nothing inside, a put-back to r0
+// along the plane's normal within dx outside, a leak beyond.
+TEST(WallGuard, TiledImageGivesThePlanesAnswers) {
+  WallGuardGeometry g;
+  g.dimension = 3;
+  g.dx = kDx;
+  g.put_back = 0.25 * kDx;
+  g.lo = Vec3(-0.09, -0.04, -0.04);
+  g.hi = Vec3(0.09, 0.15, 0.04);
+  g.cell_size = 1.3 * kDx;
+  const WallGuard guard(g, tilted_image());
+  int counts[3] = {0, 0, 0};
+  for (int n = 0; n < 4000; ++n) {
+    // A fixed quasi-random set of points in the box's inner part.
+    const Vec3 p(-0.08 + 0.16 * std::fmod(n * 0.618034, 1.0), -0.03 + 0.13 * std::fmod(n * 0.754878, 1.0),
+                 -0.03 + 0.06 * std::fmod(n * 0.569840, 1.0));
+    const double d = kTilted.dot(p);
+    if (std::abs(d + kDx) < 1e-6 || std::abs(d) < 1e-6) continue;  // on a threshold: rounding decides
+    Vec3 x = p, v(0, -1, 0), w(0, -1, 0);
+    const WallContact c = guard.check(x, v, w);
+    const WallContact expected = d >= 0 ? WallContact::None : d >= -kDx ? WallContact::PutBack : WallContact::Leak;
+    ASSERT_EQ(c, expected) << "at " << p.transpose() << ", distance " << d;
+    if (c == WallContact::PutBack) {
+      EXPECT_NEAR(kTilted.dot(x), 0.25 * kDx, 1e-7);
+      EXPECT_NEAR((x - p).cross(kTilted).norm(), 0.0, 1e-7) << "moved along the normal";
+      EXPECT_GE(v.dot(kTilted), -1e-12) << "no velocity into the wall";
+    }
+    ++counts[int(c)];
+  }
+  EXPECT_GT(counts[0], 1000);
+  EXPECT_GT(counts[1], 100);
+  EXPECT_GT(counts[2], 100);
 }

@@ -4,6 +4,8 @@
 /// reference meshes, and the refusals and repairs of bad molds.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "ladle/core/error.hpp"
@@ -279,4 +281,51 @@ TEST(Mesher, GateOffTheSurfaceIsRefusedWithTheDistance) {
   Particles p = unpack(build_mesh(c));
   EXPECT_EQ(p.count(ParticleKind::Inlet), 4 * 16);
   EXPECT_EQ(p.count(ParticleKind::Wall), 6 * 400 - 8 * 8);
+}
+
+TEST(SurfaceQuery, RowCrossingsAgreeWithThePointTest) {
+  // The cube's faces at 0 and 10 mm, its face diagonals at y = z, and rows in face planes and
+  // through edges and vertices: the rows' one-ray answer must equal the point test everywhere.
+  const double L = 10;
+  auto dir = test::temp_dir("rows");
+  test::write_ascii_stl(dir / "cube.stl", test::box_triangles(Vec3::Zero(), Vec3::Constant(L)));
+  auto surface = geometry::import_mold(dir / "cube.stl", 1.0);  // in mm as metres: only the shape counts
+  auto query = geometry::make_triangle_query(surface);
+  long rows = 0, inside_points = 0;
+  for (double y : {-1.0, 0.0, 0.25, 3.0, 5.0, 7.5, 10.0, 11.0})
+    for (double z : {0.0, 0.25, 3.0, 6.125, 10.0}) {
+      const Vec3 start(-2.0, y, z);
+      const double step = 0.5;
+      const int n = 30;  // x from -2 to 12.5: the faces x = 0 and x = 10 are on the row's points
+      std::vector<unsigned char> row(n, 7);
+      query->inside_row(start, step, n, row.data());
+      for (int k = 0; k < n; ++k) {
+        const Vec3 p = start + Vec3(k * step, 0, 0);
+        EXPECT_EQ(row[size_t(k)], query->inside(p) ? 1 : 0) << "at " << p.transpose();
+        inside_points += row[size_t(k)];
+      }
+      ++rows;
+    }
+  EXPECT_EQ(rows, 40);
+  // Strictly inside: y in {0.25, 3, 5, 7.5}, z in {0.25, 3, 6.125}, x in {0.5 .. 9.5}: 19 points.
+  EXPECT_EQ(inside_points, 4 * 3 * 19);
+}
+
+TEST(Mesher, SameParticlesAndCavityOnOneAndTwoThreads) {
+  CaseConfig c = test::make_case(std::filesystem::path(LADLE_REFDATA) / "meshes" / "cgt_ring.stl", 3.0);
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const MeshResult one = build_mesh(c);
+  omp_set_num_threads(2);
+  const MeshResult two = build_mesh(c);
+  omp_set_num_threads(threads_before);
+  ASSERT_EQ(one.particles.points.size(), two.particles.points.size());
+  EXPECT_TRUE(one.particles.points == two.particles.points);
+  ASSERT_EQ(one.particles.fields.size(), two.particles.fields.size());
+  for (size_t f = 0; f < one.particles.fields.size(); ++f)
+    EXPECT_TRUE(one.particles.fields[f].values == two.particles.fields[f].values) << one.particles.fields[f].name;
+  ASSERT_EQ(one.cavity.fields.size(), two.cavity.fields.size());
+  for (size_t f = 0; f < one.cavity.fields.size(); ++f)
+    EXPECT_TRUE(one.cavity.fields[f].values == two.cavity.fields[f].values) << one.cavity.fields[f].name;
+  EXPECT_EQ(one.report.dump(), two.report.dump());
 }

@@ -137,7 +137,7 @@ double particle_bytes(const Simulation& sim) {
              cap(f.drho) + cap(f.p) + cap(f.m) + cap(f.strain) + cap(f.id);
   b += cap(g.x) + cap(g.detecting_point) + cap(g.normal) + cap(g.v) + cap(g.rho) + cap(g.p) + cap(g.m) +
        cap(g.strain) + cap(g.active);
-  b += cap(w.x) + cap(w.normal) + cap(w.measure);
+  b += cap(w.x);
   b += cap(in.x) + cap(in.v) + cap(in.gate) + cap(in.layer);
   return b;
 }
@@ -190,6 +190,9 @@ Timing time_run(const Built& b, int threads, int steps, bool print_statistics) {
                 "B/particle (whole process: the mesh and cavity image of the setup included)\n",
                 double(sim.memory_bytes()) / double(t.total), particle_bytes(sim) / double(t.total),
                 peak_rss_bytes() / double(t.total));
+    std::printf("memory: of the solver's, the wall guard %.1f B/particle (its distance image in tiles near the "
+                "surface, wall_guard.hpp)\n",
+                double(sim.wall_guard().memory_bytes()) / double(t.total));
   }
   return t;
 }

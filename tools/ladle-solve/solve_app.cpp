@@ -183,6 +183,9 @@ SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
   config_.sound_speed = settings.sound_speed;
   sim_ = std::make_unique<Simulation>(settings, mesh, cavity_ ? &*cavity_ : nullptr,
                                       options.resume ? StartFrom::Checkpoint : StartFrom::Mesh);
+  // The guard and the air model keep what they need of the image; the rest of the run reads
+  // only its place and size. Its fields are 16 bytes a cell at dx/2: in 3D more than the solver.
+  if (cavity_) cavity_->fields.clear();
   fingerprint_ = case_fingerprint(config_);
 }
 

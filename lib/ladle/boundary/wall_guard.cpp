@@ -6,9 +6,56 @@
 
 namespace ladle {
 
+TiledDistance::TiledDistance(const DistanceImage& image, double band) {
+  tile_z_ = image.cells[2] == 1 ? 1 : kTile;
+  tile_cells_ = kTile * kTile * tile_z_;
+  const std::array<int, 3> size = {kTile, kTile, tile_z_};
+  for (int a = 0; a < 3; ++a) tiles_[size_t(a)] = (image.cells[size_t(a)] + size[size_t(a)] - 1) / size[size_t(a)];
+  const size_t n_tiles = size_t(tiles_[0]) * size_t(tiles_[1]) * size_t(tiles_[2]);
+  slot_.assign(n_tiles, -1);
+  bound_.assign(n_tiles, 0.0);
+  // Visits the image's cells of tile (ti, tj, tk) with their place in the tile.
+  auto for_each_cell = [&](int ti, int tj, int tk, auto&& f) {
+    for (int k = tk * tile_z_; k < std::min((tk + 1) * tile_z_, image.cells[2]); ++k)
+      for (int j = tj * kTile; j < std::min((tj + 1) * kTile, image.cells[1]); ++j)
+        for (int i = ti * kTile; i < std::min((ti + 1) * kTile, image.cells[0]); ++i)
+          f(image.values[size_t(image.index(i, j, k))], ((k - tk * tile_z_) * kTile + (j - tj * kTile)) * kTile + (i - ti * kTile));
+  };
+  std::int32_t stored = 0;
+  size_t t = 0;
+  for (int tk = 0; tk < tiles_[2]; ++tk)
+    for (int tj = 0; tj < tiles_[1]; ++tj)
+      for (int ti = 0; ti < tiles_[0]; ++ti, ++t) {
+        double nearest = 0.0;
+        bool near_surface = false, first = true;
+        for_each_cell(ti, tj, tk, [&](double v, int) {
+          near_surface = near_surface || std::abs(v) < band;
+          if (first || std::abs(v) < std::abs(nearest)) nearest = v;
+          first = false;
+        });
+        if (near_surface) slot_[t] = stored++;
+        else bound_[t] = nearest;
+      }
+  values_.assign(size_t(stored) * size_t(tile_cells_), 0.0);
+  t = 0;
+  for (int tk = 0; tk < tiles_[2]; ++tk)
+    for (int tj = 0; tj < tiles_[1]; ++tj)
+      for (int ti = 0; ti < tiles_[0]; ++ti, ++t)
+        if (slot_[t] >= 0)
+          for_each_cell(ti, tj, tk, [&](double v, int local) {
+            values_[size_t(slot_[t]) * size_t(tile_cells_) + size_t(local)] = v;
+          });
+}
+
+size_t TiledDistance::memory_bytes() const {
+  return slot_.capacity() * sizeof(std::int32_t) + (bound_.capacity() + values_.capacity()) * sizeof(double);
+}
+
 WallGuard::WallGuard(const WallGuardGeometry& geometry, std::optional<DistanceImage> distance)
     : geometry_(geometry), distance_(std::move(distance)) {
   if (!distance_) return;
+  tiled_ = TiledDistance(*distance_, 3.0 * geometry_.dx);  // 3 dx: above the 2.5 dx the tiles need
+  std::vector<double>().swap(distance_->values);
   const int d = geometry_.dimension;
   // A (bi/tri)linear sample of a distance image changes by at most sqrt(d) per unit length,
   // so a cell whose centre lies deeper than sqrt(d) half-diagonals (plus dx to spare) is
@@ -50,7 +97,7 @@ double WallGuard::signed_distance(const Vec3& p) const {
     if ((dj && g.cells[1] == 1) || (dk && g.cells[2] == 1)) continue;
     double w = (di ? f[0] : 1 - f[0]) * (g.cells[1] == 1 ? 1.0 : (dj ? f[1] : 1 - f[1])) *
                (g.cells[2] == 1 ? 1.0 : (dk ? f[2] : 1 - f[2]));
-    sum += w * g.values[static_cast<size_t>(g.index(i0[0] + di, i0[1] + dj, i0[2] + dk))];
+    sum += w * tiled_.at(i0[0] + di, i0[1] + dj, i0[2] + dk);
   }
   return sum;
 }
@@ -82,7 +129,7 @@ WallContact WallGuard::check(Vec3& x, Vec3& v_half, Vec3& v, double* depth) cons
 }
 
 size_t WallGuard::memory_bytes() const {
-  return (distance_ ? distance_->values.capacity() * sizeof(double) : 0) + cells_.memory_bytes() +
+  return tiled_.memory_bytes() + cells_.memory_bytes() +
          deep_inside_.capacity();
 }
 

@@ -13,6 +13,8 @@
 ///
 /// The guard reads and writes one particle at a time (position and the two velocities), so it
 /// is tested alone and serves any particle range, on any rank.
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -30,6 +32,40 @@ struct DistanceImage {
   std::array<int, 3> cells = {1, 1, 1};  ///< 1 along z in 2D
   std::vector<double> values;            ///< m, x fastest
   std::int64_t index(int i, int j, int k) const { return (std::int64_t(k) * cells[1] + j) * cells[0] + i; }
+};
+
+/// The distance image as the guard keeps it, in tiles of 4 x 4 x 4 cells (4 x 4 in 2D). A tile
+/// whose samples all lie farther than `band` from the surface keeps one number: the sample
+/// nearest to zero, its sign kept, so a lower bound of the distance inside the cavity and an
+/// upper bound outside. With band >= 2.5 dx every sample that a put-back, its gradient or the
+/// leak test reads at a particle within dx of the surface is the image's own (the eight
+/// corners of a sample lie within sqrt(3) dx/4 of it, the gradient's probes dx/4 farther); a
+/// particle farther off reads the bound and gets the same answer, so a run's results are
+/// those of the whole image, bit for bit. Most of a large mold's box is farther off.
+class TiledDistance {
+ public:
+  static constexpr int kTile = 4;
+  TiledDistance() = default;
+  TiledDistance(const DistanceImage& image, double band);
+  double at(int i, int j, int k) const {
+    const int ti = i / kTile, tj = j / kTile, tk = k / tile_z_;
+    const size_t t = (size_t(tk) * size_t(tiles_[1]) + size_t(tj)) * size_t(tiles_[0]) + size_t(ti);
+    const std::int32_t slot = slot_[t];
+    if (slot < 0) return bound_[t];
+    const int local = ((k - tk * tile_z_) * kTile + (j - tj * kTile)) * kTile + (i - ti * kTile);
+    return values_[size_t(slot) * size_t(tile_cells_) + size_t(local)];
+  }
+  size_t tiles() const { return slot_.size(); }
+  size_t stored_tiles() const { return values_.size() / size_t(std::max(tile_cells_, 1)); }
+  size_t memory_bytes() const;
+
+ private:
+  std::array<int, 3> tiles_ = {0, 0, 0};
+  int tile_z_ = 1;      ///< cells of a tile along z: 1 in 2D
+  int tile_cells_ = 0;
+  std::vector<std::int32_t> slot_;  ///< per tile: its place in values_, or -1 (bound_ holds it)
+  std::vector<double> bound_;        ///< per tile not stored
+  std::vector<double> values_;       ///< the stored tiles' samples, one tile after another
 };
 
 enum class WallContact : std::uint8_t {
@@ -63,7 +99,8 @@ class WallGuard {
 
  private:
   WallGuardGeometry geometry_;
-  std::optional<DistanceImage> distance_;
+  std::optional<DistanceImage> distance_;  ///< its place and size; the samples are in tiled_
+  TiledDistance tiled_;
   /// Per lookup cell: every point of the cell lies inside the cavity with a margin, so a
   /// particle there needs no distance sample. Empty: sample everywhere.
   CellGrid cells_;

@@ -50,7 +50,7 @@ void Domain::add_mesh_particles(const PointCloud& mesh, std::vector<Vec3>& block
   const auto& kind = mesh.require("kind", 1, file).values;
   const auto& normal = mesh.require("normal", 3, file).values;
   const auto& detect = mesh.require("detecting_point", 3, file).values;
-  const auto& measure = mesh.require("measure", 1, file).values;
+  mesh.require("measure", 1, file);  // the mesh's contract; the step reads no wall measure
   const auto& gate_id = mesh.require("gate_id", 1, file).values;
   const auto& layer = mesh.require("layer", 1, file).values;
   auto vec3 = [](const std::vector<double>& v, size_t i) { return Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
@@ -71,8 +71,6 @@ void Domain::add_mesh_particles(const PointCloud& mesh, std::vector<Vec3>& block
       case ParticleKind::Fluid: blocks.push_back(x); break;
       case ParticleKind::Wall:
         walls.x.push_back(x);
-        walls.normal.push_back(vec3(normal, i));
-        walls.measure.push_back(measure[i]);
         break;
       case ParticleKind::Ghost:
         ghosts.x.push_back(x);
@@ -312,7 +310,7 @@ size_t Domain::memory_bytes() const {
   size_t b = fluid.memory_bytes();
   b += c(ghosts.x) + c(ghosts.detecting_point) + c(ghosts.normal) + c(ghosts.v) + c(ghosts.rho) + c(ghosts.p) +
        c(ghosts.m) + c(ghosts.strain) + c(ghosts.active);
-  b += c(walls.x) + c(walls.normal) + c(walls.measure);
+  b += c(walls.x);
   b += c(inlet.x) + c(inlet.v) + c(inlet.gate) + c(inlet.layer);
   return b;
 }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -460,15 +461,25 @@ void build_cavity_mask(const SurfaceQuery& query, const Bounds& box, Real dx, in
   auto& sdf = grid.fields[1];
   mask.values.assign(size_t(grid.n_cells()), 0);
   sdf.values.assign(size_t(grid.n_cells()), 0);
-  const long ncells = long(grid.n_cells());
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (long c = 0; c < ncells; ++c) {
-    int i = int(c % grid.cells[0]), j = int((c / grid.cells[0]) % grid.cells[1]), k = int(c / (long(grid.cells[0]) * grid.cells[1]));
-    Vec3 p = grid.centre(i, j, k);
-    bool in = query.inside(p);
-    Real d = (query.closest_point(p) - p).norm();
-    mask.values[size_t(c)] = in ? 1 : 0;
-    sdf.values[size_t(c)] = in ? d : -d;
+  // One row along x at a time, in order: the row's crossings answer inside(), and each cell's
+  // closest point starts the next one's search. The rows are independent, so the answer does
+  // not depend on the thread count.
+  const int nx = grid.cells[0];
+  const long nrows = long(grid.cells[1]) * grid.cells[2];
+#pragma omp parallel for schedule(dynamic, 4)
+  for (long row = 0; row < nrows; ++row) {
+    const int j = int(row % grid.cells[1]), k = int(row / grid.cells[1]);
+    const size_t first = size_t(row) * size_t(nx);
+    std::vector<unsigned char> row_inside(static_cast<size_t>(nx));
+    query.inside_row(grid.centre(0, j, k), grid.spacing, nx, row_inside.data());
+    Vec3 hint = query.closest_point(grid.centre(0, j, k));
+    for (int i = 0; i < nx; ++i) {
+      const Vec3 p = grid.centre(i, j, k);
+      hint = query.closest_point(p, hint);
+      const Real d = (hint - p).norm();
+      mask.values[first + size_t(i)] = row_inside[size_t(i)];
+      sdf.values[first + size_t(i)] = row_inside[size_t(i)] ? d : -d;
+    }
   }
   grid.metadata["dimension"] = std::to_string(dim);
   grid.metadata["dx"] = full_precision(dx);
@@ -503,6 +514,27 @@ void add_sampling_warnings(long narrow, const GhostCounts& counts, const MoldUni
                        " ghosts sit in a mold wall thinner than the ghost layers (2h = " + format_length(support, units) +
                        "): the cavity lies behind them too");
 }
+
+/// Wall time of the mesher's steps, for the log's last line (where a large mold's time goes).
+class StepClock {
+ public:
+  /// Ends the step running since the last call (or construction) and names it.
+  void lap(const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    laps_.emplace_back(name, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+  void print(std::FILE* log) const {
+    if (!log) return;
+    std::fprintf(log, "  %-18s", "time");
+    for (size_t k = 0; k < laps_.size(); ++k) std::fprintf(log, "%s%s %.2f s", k ? ", " : " ", laps_[k].first, laps_[k].second);
+    std::fprintf(log, "\n");
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::vector<std::pair<const char*, double>> laps_;
+};
 
 /// What the mesher found and made, apart from the steps' outcomes and the warnings.
 struct MeshTally {
@@ -556,13 +588,16 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
   const std::string file = config.mold_file.string();
   if (log) std::fprintf(log, "ladle-mesh: %s (%dD, dx = %s)\n", file.c_str(), dim, format_length(dx, units).c_str());
 
+  StepClock clock;
   const TriangleSurface surface = import_checked_mold(config, units, steps, result.warnings, log);
+  clock.lap("import and checks");
   Bounds mold;
   for (const Vec3& v : surface.vertices) mold.add(v);
   RunBoundary boundary = dim == 2 ? sliced_boundary(config, surface, units, mold, steps, log)
                                   : surface_boundary(config, surface, units, mold);
   const SurfaceQuery& query = *boundary.query;
   const std::vector<GatePatch> patches = checked_gate_patches(config, units, query, mold);
+  clock.lap("wall sampling");
 
   const Lattice lattice = inner_node_lattice(boundary.box, dx, support, dim);
   std::vector<Ghost> ghosts;
@@ -572,9 +607,12 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
                    tally.detecting);
   tally.gates = clear_gates(patches, dx, boundary.walls, ghosts);
   tally.particles = assemble_particles(config, lattice, fluid, boundary.walls, ghosts, patches, result.particles);
+  clock.lap("lattice and ghosts");
   build_cavity_mask(query, boundary.box, dx, dim, result.cavity);
+  clock.lap("cavity mask");
   tally.narrow = count_narrow_passage_walls(query, boundary.walls, dx);
   add_sampling_warnings(tally.narrow, tally.detecting, units, dx, support, result.warnings);
+  clock.lap("passages");
 
   tally.cavity_measure = boundary.cavity_measure;
   tally.boundary_measure = boundary.boundary_measure;
@@ -583,6 +621,7 @@ MeshResult build_mesh(const CaseConfig& config, std::FILE* log) {
   if (log) {
     std::fprintf(log, "  %-18s %-8s %zu fluid, %zu wall (Type I), %zu ghost (Type II), %zu inlet\n", "particles", "ok",
                  tally.particles.fluid, tally.particles.wall, tally.particles.ghost, tally.particles.inlet);
+    clock.print(log);
   }
   return result;
 }

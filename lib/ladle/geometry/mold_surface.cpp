@@ -261,6 +261,44 @@ class TriangleQuery final : public SurfaceQuery {
   }
   bool inside(const Vec3& p) const override { return side_(to_point(p)) == CGAL::ON_BOUNDED_SIDE; }
   Vec3 closest_point(const Vec3& p) const override { return to_vec(tree_.closest_point(to_point(p))); }
+  Vec3 closest_point(const Vec3& p, const Vec3& hint) const override {
+    return to_vec(tree_.closest_point(to_point(p), to_point(hint)));
+  }
+
+  /// Crossing number along the row: one segment from outside the surface's box through the
+  /// row, its crossings sorted, and each point inside when an odd number lie before it. A row
+  /// that grazes an edge or a vertex (two crossings at one place), runs in a face's plane, or
+  /// passes through the surface at a point falls back to the point-by-point test, which is
+  /// exact there.
+  void inside_row(const Vec3& start, Real step, int n, unsigned char* out) const override {
+    if (n <= 0) return;
+    const auto box = tree_.bbox();
+    const Real end_x = start.x() + (n - 1) * step;
+    const Real from_x = std::min(start.x(), box.xmin()) - step;
+    const Real to_x = std::max(end_x, box.xmax()) + step;
+    std::vector<Real> crossings;
+    bool degenerate = false;
+    if (start.y() >= box.ymin() && start.y() <= box.ymax() && start.z() >= box.zmin() && start.z() <= box.zmax()) {
+      const Kernel::Segment_3 ray(Point(from_x, start.y(), start.z()), Point(to_x, start.y(), start.z()));
+      std::vector<Tree::Intersection_and_primitive_id<Kernel::Segment_3>::Type> hits;
+      tree_.all_intersections(ray, std::back_inserter(hits));
+      for (const auto& hit : hits) {
+        if (const Point* q = boost::get<Point>(&hit.first)) crossings.push_back(q->x());
+        else degenerate = true;  // the row lies in a face's plane
+      }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    const Real tolerance = 1e-7 * step;
+    for (size_t k = 1; k < crossings.size() && !degenerate; ++k) degenerate = crossings[k] - crossings[k - 1] <= tolerance;
+    size_t before = 0;
+    for (int k = 0; k < n && !degenerate; ++k) {
+      const Real x = start.x() + k * step;
+      while (before < crossings.size() && crossings[before] < x - tolerance) ++before;
+      if (before < crossings.size() && crossings[before] <= x + tolerance) degenerate = true;  // on the surface
+      out[k] = before % 2 == 1 ? 1 : 0;
+    }
+    if (degenerate) SurfaceQuery::inside_row(start, step, n, out);
+  }
 
  private:
   Mesh mesh_;

@@ -64,6 +64,14 @@ class SurfaceQuery {
   virtual bool inside(const Vec3& p) const = 0;
   /// The nearest point of the boundary to p.
   virtual Vec3 closest_point(const Vec3& p) const = 0;
+  /// The same, with a point of the boundary near the answer (a neighbour's closest point) to
+  /// start the search from; the answer does not depend on it, the time does.
+  virtual Vec3 closest_point(const Vec3& p, const Vec3& /*hint*/) const { return closest_point(p); }
+  /// inside() of the n points start + k step x (k = 0 .. n-1) on one line along +x, into
+  /// `out` (0 or 1). The 3D query answers a row with one ray instead of n.
+  virtual void inside_row(const Vec3& start, Real step, int n, unsigned char* out) const {
+    for (int k = 0; k < n; ++k) out[k] = inside(start + Vec3(k * step, 0, 0)) ? 1 : 0;
+  }
 };
 
 /// 3D: CGAL AABB tree for the closest point, Side_of_triangle_mesh for inside.

@@ -71,10 +71,11 @@ struct GhostParticles {
   size_t size() const { return x.size(); }
 };
 
+/// Type I particles: only their places enter Eq. (16). The mesh's normals and measures of
+/// them (particles.vtp) are not kept: no step reads them (13 bytes a particle of the 3D
+/// benchmark, issue 18).
 struct WallParticles {
-  std::vector<Vec3> x;       ///< m, on the mold surface
-  std::vector<Vec3> normal;  ///< unit, into the cavity
-  std::vector<Real> measure; ///< m2 (3D) or m (2D) of surface each stands for
+  std::vector<Vec3> x;  ///< m, on the mold surface
   size_t size() const { return x.size(); }
 };
 
