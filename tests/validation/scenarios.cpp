@@ -10,12 +10,23 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "ladle/integrate/simulation.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
 #include "support/box_case.hpp"
 
 namespace ladle::validation {
+
+std::optional<PairPrecision> pair_precision_from_environment() {
+  const char* value = std::getenv("LADLE_PAIR_PRECISION");
+  if (!value) return std::nullopt;
+  const std::string choice(value);
+  if (choice != "mixed" && choice != "double")
+    throw std::invalid_argument("LADLE_PAIR_PRECISION = '" + choice + "': expected mixed or double");
+  return choice == "mixed" ? PairPrecision::Mixed : PairPrecision::Double;
+}
+
 namespace {
 
 constexpr double kG = 9.81;
@@ -36,10 +47,7 @@ SolverSettings base_settings(int dim, double dx, double rho0, double c, double m
   s.wall = wall;
   s.lj_r0 = 0.25 * dx;
   s.end_time = 1e9;
-  // The precision gate of issue 18: LADLE_PAIR_PRECISION=mixed|double runs every scenario with
-  // that rate loop (unset: the solver's default).
-  if (const char* precision = std::getenv("LADLE_PAIR_PRECISION"))
-    s.pair_precision = std::string(precision) == "mixed" ? PairPrecision::Mixed : PairPrecision::Double;
+  if (const auto precision = pair_precision_from_environment()) s.pair_precision = *precision;
   return s;
 }
 

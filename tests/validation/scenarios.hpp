@@ -2,6 +2,7 @@
 #pragma once
 /// Validation scenarios shared by the CI-size GoogleTests and the full-resolution
 /// `ladle-validate` (scripts/validate). Each returns its measured curves and error figures.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,10 @@
 #include "ladle/io/case_config.hpp"
 
 namespace ladle::validation {
+
+/// The precision gate of issue 18: LADLE_PAIR_PRECISION = mixed | double runs every scenario
+/// with that rate loop; unset, the solver's default. Another value throws std::invalid_argument.
+std::optional<PairPrecision> pair_precision_from_environment();
 
 /// Reference series read from data/refdata (columns as named in each file's header).
 std::vector<std::vector<double>> read_refdata_csv(const std::string& path);

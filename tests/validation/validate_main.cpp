@@ -40,6 +40,12 @@ int main(int argc, char** argv) {
   const std::filesystem::path out = argv[1];
   const std::string refdata = argv[2];
   const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
+  try {
+    pair_precision_from_environment();  // refused before an hour of runs, not in the first one
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "ladle-validate: %s\n", e.what());
+    return 2;
+  }
   std::filesystem::create_directories(out);
   nlohmann::json j;
   for (WallCondition wall : {WallCondition::FreeSlip, WallCondition::NoSlip}) {
