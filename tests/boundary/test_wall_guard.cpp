@@ -26,13 +26,15 @@ DistanceImage floor_image() {
   return d;
 }
 
-WallGuardGeometry geometry() {
+/// The guard's settings at kDx; by default the 2D box of floor_image.
+WallGuardGeometry geometry(int dimension = 2, const Vec3& lo = Vec3(-0.1, -0.05, -0.013),
+                           const Vec3& hi = Vec3(0.1, 0.15, 0.013)) {
   WallGuardGeometry g;
-  g.dimension = 2;
+  g.dimension = dimension;
   g.dx = kDx;
   g.put_back = 0.25 * kDx;
-  g.lo = Vec3(-0.1, -0.05, -0.013);
-  g.hi = Vec3(0.1, 0.15, 0.013);
+  g.lo = lo;
+  g.hi = hi;
   g.cell_size = 1.3 * kDx;
   return g;
 }
@@ -162,14 +164,7 @@ TEST(TiledDistance, KeepsTheSamplesNearTheSurfaceAndBoundsTheRest) {
 // The guard on the tiled image answers as the plane says: nothing inside, a put-back to r0
 // along the plane's normal within dx outside, a leak beyond.
 TEST(WallGuard, TiledImageGivesThePlanesAnswers) {
-  WallGuardGeometry g;
-  g.dimension = 3;
-  g.dx = kDx;
-  g.put_back = 0.25 * kDx;
-  g.lo = Vec3(-0.09, -0.04, -0.04);
-  g.hi = Vec3(0.09, 0.15, 0.04);
-  g.cell_size = 1.3 * kDx;
-  const WallGuard guard(g, tilted_image());
+  const WallGuard guard(geometry(3, Vec3(-0.09, -0.04, -0.04), Vec3(0.09, 0.15, 0.04)), tilted_image());
   int counts[3] = {0, 0, 0};
   for (int n = 0; n < 4000; ++n) {
     // A fixed quasi-random set of points in the box's inner part.
