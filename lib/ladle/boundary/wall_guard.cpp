@@ -54,7 +54,7 @@ size_t TiledDistance::memory_bytes() const {
 WallGuard::WallGuard(const WallGuardGeometry& geometry, std::optional<DistanceImage> distance)
     : geometry_(geometry), distance_(std::move(distance)) {
   if (!distance_) return;
-  tiled_ = TiledDistance(*distance_, 3.0 * geometry_.dx);  // 3 dx: above the 2.5 dx the tiles need
+  tiled_ = TiledDistance(*distance_, 3.0 * geometry_.dx);  // 3 dx: above the 2.2 dx of wall_guard.hpp
   std::vector<double>().swap(distance_->values);
   const int d = geometry_.dimension;
   // A (bi/tri)linear sample of a distance image changes by at most sqrt(d) per unit length,

@@ -37,11 +37,12 @@ struct DistanceImage {
 /// The distance image as the guard keeps it, in tiles of 4 x 4 x 4 cells (4 x 4 in 2D). A tile
 /// whose samples all lie farther than `band` from the surface keeps one number: the sample
 /// nearest to zero, its sign kept, so a lower bound of the distance inside the cavity and an
-/// upper bound outside. With band >= 2.5 dx every sample that a put-back, its gradient or the
+/// upper bound outside. With band > 2.2 dx every sample that a put-back, its gradient or the
 /// leak test reads at a particle within dx of the surface is the image's own (the eight
-/// corners of a sample lie within sqrt(3) dx/4 of it, the gradient's probes dx/4 farther); a
-/// particle farther off reads the bound and gets the same answer, so a run's results are
-/// those of the whole image, bit for bit. Most of a large mold's box is farther off.
+/// corners of a sample lie within a cell's diagonal of it, sqrt(3) dx/2 at spacing dx/2, and
+/// the gradient's probes dx/4 farther: 2.12 dx at most); a particle farther off reads only
+/// samples of its own sign beyond 1.26 dx, so it gets the same answer, and a run's results
+/// are those of the whole image, bit for bit. Most of a large mold's box is farther off.
 class TiledDistance {
  public:
   static constexpr int kTile = 4;
