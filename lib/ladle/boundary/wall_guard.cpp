@@ -6,19 +6,20 @@
 
 namespace ladle {
 
-TiledDistance::TiledDistance(const DistanceImage& image, double band) {
-  tile_z_ = image.cells[2] == 1 ? 1 : kTile;
+TiledDistance::TiledDistance(const DistanceImage& image, double band)
+    : origin_(image.origin), spacing_(image.spacing), cells_(image.cells) {
+  tile_z_ = cells_[2] == 1 ? 1 : kTile;
   tile_cells_ = kTile * kTile * tile_z_;
   const std::array<int, 3> size = {kTile, kTile, tile_z_};
-  for (int a = 0; a < 3; ++a) tiles_[size_t(a)] = (image.cells[size_t(a)] + size[size_t(a)] - 1) / size[size_t(a)];
+  for (int a = 0; a < 3; ++a) tiles_[size_t(a)] = (cells_[size_t(a)] + size[size_t(a)] - 1) / size[size_t(a)];
   const size_t n_tiles = size_t(tiles_[0]) * size_t(tiles_[1]) * size_t(tiles_[2]);
   slot_.assign(n_tiles, -1);
   bound_.assign(n_tiles, 0.0);
   // Visits the image's cells of tile (ti, tj, tk) with their place in the tile.
   auto for_each_cell = [&](int ti, int tj, int tk, auto&& f) {
-    for (int k = tk * tile_z_; k < std::min((tk + 1) * tile_z_, image.cells[2]); ++k)
-      for (int j = tj * kTile; j < std::min((tj + 1) * kTile, image.cells[1]); ++j)
-        for (int i = ti * kTile; i < std::min((ti + 1) * kTile, image.cells[0]); ++i)
+    for (int k = tk * tile_z_; k < std::min((tk + 1) * tile_z_, cells_[2]); ++k)
+      for (int j = tj * kTile; j < std::min((tj + 1) * kTile, cells_[1]); ++j)
+        for (int i = ti * kTile; i < std::min((ti + 1) * kTile, cells_[0]); ++i)
           f(image.values[size_t(image.index(i, j, k))], ((k - tk * tile_z_) * kTile + (j - tj * kTile)) * kTile + (i - ti * kTile));
   };
   std::int32_t stored = 0;
@@ -36,6 +37,8 @@ TiledDistance::TiledDistance(const DistanceImage& image, double band) {
         if (near_surface) slot_[t] = stored++;
         else bound_[t] = nearest;
       }
+  // A second pass copies the stored tiles into storage of their exact size: growing it tile by
+  // tile would, at start-up, hold up to twice that beside the whole image.
   values_.assign(size_t(stored) * size_t(tile_cells_), 0.0);
   t = 0;
   for (int tk = 0; tk < tiles_[2]; ++tk)
@@ -52,10 +55,10 @@ size_t TiledDistance::memory_bytes() const {
 }
 
 WallGuard::WallGuard(const WallGuardGeometry& geometry, std::optional<DistanceImage> distance)
-    : geometry_(geometry), distance_(std::move(distance)) {
-  if (!distance_) return;
-  tiled_ = TiledDistance(*distance_, 3.0 * geometry_.dx);  // 3 dx: above the 2.2 dx of wall_guard.hpp
-  std::vector<double>().swap(distance_->values);
+    : geometry_(geometry) {
+  if (!distance) return;
+  distance_.emplace(*distance, 3.0 * geometry_.dx);  // 3 dx: above the 2.2 dx of wall_guard.hpp
+  distance.reset();
   const int d = geometry_.dimension;
   // A (bi/tri)linear sample of a distance image changes by at most sqrt(d) per unit length,
   // so a cell whose centre lies deeper than sqrt(d) half-diagonals (plus dx to spare) is
@@ -75,18 +78,19 @@ WallGuard::WallGuard(const WallGuardGeometry& geometry, std::optional<DistanceIm
 
 double WallGuard::signed_distance(const Vec3& p) const {
   if (!distance_) return 1e300;
-  const DistanceImage& g = *distance_;
+  const TiledDistance& g = *distance_;
+  const std::array<int, 3>& cells = g.cells();
   const int dimension = geometry_.dimension;
   double f[3];
   int i0[3];
   for (int a = 0; a < 3; ++a) {
-    if (a >= dimension || g.cells[static_cast<size_t>(a)] == 1) {
+    if (a >= dimension || cells[static_cast<size_t>(a)] == 1) {
       i0[a] = 0;
       f[a] = 0;
       continue;
     }
-    double s = (p[a] - g.origin[a]) / g.spacing - 0.5;
-    int n = g.cells[static_cast<size_t>(a)];
+    double s = (p[a] - g.origin()[a]) / g.spacing() - 0.5;
+    int n = cells[static_cast<size_t>(a)];
     if (s < 0 || s > n - 1) return -1e300;  // outside the image: outside the mold's box
     i0[a] = std::min(int(std::floor(s)), n - 2);
     f[a] = s - i0[a];
@@ -94,10 +98,10 @@ double WallGuard::signed_distance(const Vec3& p) const {
   double sum = 0.0;
   for (int c = 0; c < 8; ++c) {
     int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-    if ((dj && g.cells[1] == 1) || (dk && g.cells[2] == 1)) continue;
-    double w = (di ? f[0] : 1 - f[0]) * (g.cells[1] == 1 ? 1.0 : (dj ? f[1] : 1 - f[1])) *
-               (g.cells[2] == 1 ? 1.0 : (dk ? f[2] : 1 - f[2]));
-    sum += w * tiled_.at(i0[0] + di, i0[1] + dj, i0[2] + dk);
+    if ((dj && cells[1] == 1) || (dk && cells[2] == 1)) continue;
+    double w = (di ? f[0] : 1 - f[0]) * (cells[1] == 1 ? 1.0 : (dj ? f[1] : 1 - f[1])) *
+               (cells[2] == 1 ? 1.0 : (dk ? f[2] : 1 - f[2]));
+    sum += w * g.at(i0[0] + di, i0[1] + dj, i0[2] + dk);
   }
   return sum;
 }
@@ -129,7 +133,7 @@ WallContact WallGuard::check(Vec3& x, Vec3& v_half, Vec3& v, double* depth) cons
 }
 
 size_t WallGuard::memory_bytes() const {
-  return tiled_.memory_bytes() + cells_.memory_bytes() +
+  return (distance_ ? distance_->memory_bytes() : 0) + cells_.memory_bytes() +
          deep_inside_.capacity();
 }
 

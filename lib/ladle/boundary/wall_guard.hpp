@@ -13,7 +13,6 @@
 ///
 /// The guard reads and writes one particle at a time (position and the two velocities), so it
 /// is tested alone and serves any particle range, on any rank.
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -46,8 +45,11 @@ struct DistanceImage {
 class TiledDistance {
  public:
   static constexpr int kTile = 4;
-  TiledDistance() = default;
   TiledDistance(const DistanceImage& image, double band);
+  /// The image's place and size (its samples are the tiles').
+  const Vec3& origin() const { return origin_; }
+  Real spacing() const { return spacing_; }
+  const std::array<int, 3>& cells() const { return cells_; }
   double at(int i, int j, int k) const {
     const int ti = i / kTile, tj = j / kTile, tk = k / tile_z_;
     const size_t t = (size_t(tk) * size_t(tiles_[1]) + size_t(tj)) * size_t(tiles_[0]) + size_t(ti);
@@ -57,10 +59,13 @@ class TiledDistance {
     return values_[size_t(slot) * size_t(tile_cells_) + size_t(local)];
   }
   size_t tiles() const { return slot_.size(); }
-  size_t stored_tiles() const { return values_.size() / size_t(std::max(tile_cells_, 1)); }
+  size_t stored_tiles() const { return values_.size() / size_t(tile_cells_); }
   size_t memory_bytes() const;
 
  private:
+  Vec3 origin_;
+  Real spacing_;
+  std::array<int, 3> cells_;
   std::array<int, 3> tiles_ = {0, 0, 0};
   int tile_z_ = 1;      ///< cells of a tile along z: 1 in 2D
   int tile_cells_ = 0;
@@ -100,8 +105,7 @@ class WallGuard {
 
  private:
   WallGuardGeometry geometry_;
-  std::optional<DistanceImage> distance_;  ///< its place and size; the samples are in tiled_
-  TiledDistance tiled_;
+  std::optional<TiledDistance> distance_;
   /// Per lookup cell: every point of the cell lies inside the cavity with a margin, so a
   /// particle there needs no distance sample. Empty: sample everywhere.
   CellGrid cells_;

@@ -472,10 +472,10 @@ void build_cavity_mask(const SurfaceQuery& query, const Bounds& box, Real dx, in
     const size_t first = size_t(row) * size_t(nx);
     std::vector<unsigned char> row_inside(static_cast<size_t>(nx));
     query.inside_row(grid.centre(0, j, k), grid.spacing, nx, row_inside.data());
-    Vec3 hint = query.closest_point(grid.centre(0, j, k));
+    Vec3 hint;
     for (int i = 0; i < nx; ++i) {
       const Vec3 p = grid.centre(i, j, k);
-      hint = query.closest_point(p, hint);
+      hint = i == 0 ? query.closest_point(p) : query.closest_point(p, hint);
       const Real d = (hint - p).norm();
       mask.values[first + size_t(i)] = row_inside[size_t(i)];
       sdf.values[first + size_t(i)] = row_inside[size_t(i)] ? d : -d;
