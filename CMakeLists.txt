@@ -22,7 +22,18 @@ find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET CONFIG)
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage)
+# ladle-post's rendered pictures (lib/ladle/render): VTK's OpenGL renderer under X (Debian's VTK
+# has no EGL or OSMesa build), X11 to find a display, libwebp for the animated fill.
+set(LADLE_RENDER_VTK_MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+    VTK::RenderingAnnotation VTK::FiltersCore VTK::FiltersGeneral VTK::ImagingGeneral)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage RenderingCore RenderingOpenGL2
+             RenderingFreeType RenderingAnnotation FiltersCore FiltersGeneral ImagingGeneral)
+# io and analysis link only VTK's data and file modules (VTK_LIBRARIES would be all of the above).
+set(LADLE_VTK_IO_LIBRARIES VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOImage)
+find_package(X11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebp)
+set(LADLE_RENDER_LIBRARIES ${LADLE_RENDER_VTK_MODULES} X11::X11 PkgConfig::WEBP)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
 

@@ -3,7 +3,7 @@
 # lib/ladle/<module>/CMakeLists.txt with the modules it may use (DEPS). The layering of
 # docs/architecture.md is these DEPS: a module that needs another must say so here, and
 # tests/tools/check_layering.py (a ctest) fails when a header or source includes a module
-# its DEPS do not reach. CGAL and assimp stay PRIVATE to ladle_geometry, VTK to io and analysis:
+# its DEPS do not reach. CGAL and assimp stay PRIVATE to ladle_geometry, VTK to io, analysis and render:
 # no header under lib/ladle names them.
 
 # The solver's step (integrate/stepper.cpp, boundary/wall_guard.cpp, domain/domain.cpp):
@@ -52,7 +52,7 @@ function(ladle_module name)
   set_property(GLOBAL APPEND PROPERTY LADLE_MODULE_DEPS "${name}: ${dep_words}")
 endfunction()
 
-set(ladle_modules core io kernels neighbors particles physics voids air boundary inlet domain integrate analysis geometry)
+set(ladle_modules core io kernels neighbors particles physics voids air boundary inlet domain integrate analysis render geometry)
 foreach(module IN LISTS ladle_modules)
   add_subdirectory(ladle/${module})
 endforeach()

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   app.add_option("--late-fraction", opt.late_fraction, "share of the cavity volume reported as last to fill (0.05)");
   app.add_flag("--no-snapshots", no_snapshots, "do not write occupancy_NNNNNN.vti and occupancy.pvd");
   app.add_flag("--quiet,-q", opt.quiet, "print nothing but errors");
+  bool no_pictures = false;
+  app.add_flag("--no-pictures", no_pictures,
+               "no rendered pictures, animation or pore close-ups (no X display or Xvfb needed): the report keeps "
+               "its plain grid pictures");
   app.add_option("--pictures", opt.picture_times,
                  "times (s) of particle pictures coloured by speed and pressure, written to post/pictures")
       ->delimiter(',');
@@ -40,6 +44,7 @@ int main(int argc, char** argv) {
     return ladle::kExitInputError;
   }
   opt.write_snapshots = !no_snapshots;
+  opt.render_pictures = !no_pictures;
   if (at_fill_option->count() > 0) opt.at_fill = at_fill;
   try {
     if (!compare.empty()) {

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "post_app.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "ladle/analysis/bubble_table.hpp"
 #include "ladle/analysis/particle_picture.hpp"
 #include "ladle/analysis/raster.hpp"
 #include "ladle/core/atomic_file.hpp"
@@ -10,9 +13,13 @@
 
 #include "ladle/analysis/report.hpp"
 #include "ladle/analysis/run_analysis.hpp"
-#include "ladle/core/atomic_file.hpp"
 #include "ladle/core/error.hpp"
+#include "ladle/core/text.hpp"
 #include "ladle/io/case_config.hpp"
+#include "ladle/render/headless.hpp"
+#include "ladle/render/paraview_state.hpp"
+#include "ladle/render/post_pictures.hpp"
+#include "ladle/render/scene.hpp"
 
 namespace ladle {
 namespace {
@@ -34,37 +41,98 @@ void check_options(const PostAppOptions& o) {
 }  // namespace
 
 namespace {
-/// post/pictures/particles_{speed,pressure}_t<time>.png of the snapshots nearest the asked times.
-void write_particle_pictures(const CaseConfig& config, const PostAppOptions& options, std::FILE* out) {
+
+/// The rendered pictures' camera "up": against gravity (z when there is none).
+Vec3 picture_up(const CaseConfig& config) {
+  const Vec3 g = config.run_gravity();
+  return g.norm() > 0 ? Vec3(-g.normalized()) : Vec3(Vec3::UnitZ());
+}
+
+/// The snapshot of `series` nearest to time t.
+size_t nearest_snapshot(const std::vector<std::pair<double, std::filesystem::path>>& series, double t) {
+  size_t best = 0;
+  for (size_t k = 0; k < series.size(); ++k)
+    if (std::abs(series[k].first - t) < std::abs(series[best].first - t)) best = k;
+  return best;
+}
+
+/// post/pictures/particles_{speed,pressure}_t<time>.png of the snapshots nearest the asked times:
+/// rendered (discs or balls of the particles' size) when `display` is there, else the plain ones.
+void write_particle_pictures(const CaseConfig& config, const PostAppOptions& options, bool rendered, std::FILE* out) {
   const auto series = read_pvd(config.run_dir() / "particles.pvd");
+  if (series.empty()) return;
   const analysis::CavityMask mask = analysis::cavity_mask_from_grid(
       read_vti(config.mesh_dir() / "cavity.vti"), config.dimension, (config.mesh_dir() / "cavity.vti").string());
   const auto dir = config.post_dir() / "pictures";
   ensure_writable_directory(dir, "pictures");
+  std::unique_ptr<render::Renderer> renderer;
+  if (rendered) renderer = std::make_unique<render::Renderer>(mask);
   for (double t : options.picture_times) {
-    size_t best = 0;
-    for (size_t k = 0; k < series.size(); ++k)
-      if (std::abs(series[k].first - t) < std::abs(series[best].first - t)) best = k;
-    if (series.empty()) break;
-    const PointCloud snap = read_vtp(series[best].second);
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "t%.3f", series[best].first);
+    const auto& [time, file] = series[nearest_snapshot(series, t)];
+    const PointCloud snap = read_vtp(file);
+    const std::string stamp = printf_string("t%.3f", time);
     for (auto field : {analysis::ParticleField::Speed, analysis::ParticleField::Pressure}) {
+      const bool speed = field == analysis::ParticleField::Speed;
+      const std::string name = std::string("particles_") + (speed ? "speed_" : "pressure_") + stamp + ".png";
       analysis::ParticlePictureOptions po;
       po.field = field;
-      po.title = std::string("T ") + (stamp + 1) + " S";
-      const std::string name = std::string("particles_") +
-                               (field == analysis::ParticleField::Speed ? "speed_" : "pressure_") + stamp + ".png";
-      const auto png = analysis::encode_png(analysis::render_particles(mask, snap, po));
-      write_atomically(dir / name, [&](const std::filesystem::path& tmp) {
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f || std::fwrite(png.data(), 1, png.size(), f) != png.size()) throw std::runtime_error("cannot write " + name);
-        std::fclose(f);
-      });
+      if (!renderer) {
+        po.title = "T " + stamp.substr(1) + " S";
+        write_bytes_atomically(dir / name, analysis::encode_png(analysis::render_particles(mask, snap, po)));
+        continue;
+      }
+      render::ParticleScene scene;
+      const analysis::ParticleValues values = analysis::particle_values(snap, po);
+      for (size_t i : values.fluid) scene.position.push_back(snap.points[i]);
+      scene.value = values.value;
+      scene.low = values.low;
+      scene.high = values.high;
+      scene.value_name = speed ? "speed, m/s" : "pressure, Pa";
+      scene.radius = 0.5 * config.dx;
+      scene.title = printf_string("t = %.3f s", time);
+      render::Frame frame;
+      frame.up = picture_up(config);
+      if (config.dimension == 2) {  // the cavity's shape, 1400 pixels on its longest side
+        const double aspect = double(mask.cells[0]) / mask.cells[1];
+        frame.width = aspect >= 1 ? 1400 : std::max(300, int(1400 * aspect));
+        frame.height = aspect >= 1 ? std::max(300, int(1400 / aspect)) : 1400;
+      }
+      write_bytes_atomically(dir / name, analysis::encode_png(renderer->particles(scene, frame)));
     }
-    if (!options.quiet) std::fprintf(out, "  pictures at t = %.3f s  %s\n", series[best].first, dir.c_str());
+    if (!options.quiet) std::fprintf(out, "  pictures at t = %.3f s  %s\n", time, dir.c_str());
   }
 }
+
+/// post/open_in_paraview.py, once the files it opens are written.
+void write_paraview_script(const CaseConfig& config, const PostAppOptions& options) {
+  render::ParaviewInputs in;
+  in.case_name = config.name;
+  in.dimension = config.dimension;
+  in.dx = config.dx;
+  in.script = config.post_dir() / "open_in_paraview.py";
+  in.particles_pvd = config.run_dir() / "particles.pvd";
+  in.cavity_vti = config.mesh_dir() / "cavity.vti";
+  in.fill_time_vti = config.post_dir() / "fill_time.vti";
+  if (options.write_snapshots) in.occupancy_pvd = config.post_dir() / "occupancy.pvd";
+  write_text_atomically(in.script, render::paraview_state_script(in));
+}
+
+/// The display for the rendered pictures, or null with the reason printed (the report then
+/// keeps its plain pictures).
+std::unique_ptr<render::HeadlessDisplay> open_display(const PostAppOptions& options, std::string* note) {
+  if (!options.render_pictures) {
+    *note = "Rendered pictures were turned off (--no-pictures).";
+    return nullptr;
+  }
+  try {
+    return std::make_unique<render::HeadlessDisplay>();
+  } catch (const render::RenderUnavailable& e) {
+    std::fprintf(stderr, "ladle-post: warning: %s; the report keeps its plain pictures\n", e.what());
+    *note = e.what();
+    return nullptr;
+  }
+}
+
 }  // namespace
 
 int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& options, std::FILE* out) {
@@ -74,13 +142,35 @@ int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& o
   check_output_directory(dir, config.case_file.string(), "case.output");  // but refused before any work
   analysis::PostOptions p = to_options(options);
   if (options.write_snapshots) p.snapshot_dir = dir;
-  const analysis::RunAnalysis run = analysis::analyze_case(config, p);
+  std::string note;
+  const std::unique_ptr<render::HeadlessDisplay> display = open_display(options, &note);
+  std::unique_ptr<render::PostPictures> pictures;
+  if (display) {
+    render::PicturePlan plan;
+    plan.views = config.picture_views;
+    plan.up = picture_up(config);
+    plan.atmospheric_pressure = config.air.atmospheric_pressure;
+    auto bubbles = analysis::read_bubbles_csv(config.run_dir() / "bubbles.csv");
+    p.on_snapshot = [&pictures, plan, bubbles = std::move(bubbles)](const analysis::SnapshotView& v) {
+      if (!pictures) pictures = std::make_unique<render::PostPictures>(*v.mask, bubbles, plan);
+      pictures->on_snapshot(v);
+    };
+  }
+  analysis::RunAnalysis run = analysis::analyze_case(config, p);
+  if (pictures) pictures->finish(run, dir);
+  else run.pictures_note = note;
+  run.paraview_script = std::filesystem::absolute(dir / "open_in_paraview.py").lexically_normal().string();
   analysis::write_run_outputs(run, dir);
-  if (!options.picture_times.empty()) write_particle_pictures(config, options, out);
+  write_paraview_script(config, options);
+  if (!options.picture_times.empty()) write_particle_pictures(config, options, display != nullptr, out);
   if (!options.quiet) {
     std::fputs(analysis::summary_table(run).c_str(), out);
     std::fprintf(out, "  outputs               %s (report.html, pores.json, pores.csv, fill.csv, gates.csv, fill_time.vti%s)\n",
                  dir.string().c_str(), options.write_snapshots ? ", occupancy.pvd" : "");
+    if (pictures)
+      std::fprintf(out, "  pictures              %s (rendered in %.1f s; the fill: %s)\n", (dir / "pictures").string().c_str(),
+                   pictures->seconds(), run.animation.empty() ? "none" : (dir / run.animation).string().c_str());
+    std::fprintf(out, "  in ParaView           paraview --script=%s\n", run.paraview_script.c_str());
   }
   return 0;
 }

@@ -14,6 +14,8 @@ struct PostAppOptions {
   double late_fraction = 0.05;
   bool write_snapshots = true;     ///< occupancy_NNNNNN.vti + occupancy.pvd
   bool quiet = false;
+  /// Rendered pictures, animation and close-ups (render/); false: the report's plain pictures only.
+  bool render_pictures = true;
   /// Particle pictures (speed and pressure) of the snapshots nearest these times, s.
   std::vector<double> picture_times;
   /// --compare: the fill fraction to compare the runs at; empty: the last that every run reaches.

@@ -3,4 +3,4 @@
 ladle_module(analysis
   SOURCES occupancy.cpp pores.cpp pore_tracker.cpp fill_time.cpp gate_velocity.cpp
           raster.cpp plot.cpp report.cpp run_analysis.cpp particle_picture.cpp bubble_table.cpp compare.cpp
-  DEPS core io kernels voids PRIVATE_LIBS ${VTK_LIBRARIES})
+  DEPS core io kernels voids PRIVATE_LIBS ${LADLE_VTK_IO_LIBRARIES})

@@ -79,21 +79,20 @@ Raster render_view(const CavityMask& mask, const PointCloud& snapshot, const std
 
 }  // namespace
 
-Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, const ParticlePictureOptions& o) {
+ParticleValues particle_values(const PointCloud& snapshot, const ParticlePictureOptions& o) {
   const std::string file = "snapshot";
   const auto& kind = snapshot.require("kind", 1, file).values;
   const PointField& field = o.field == ParticleField::Speed ? snapshot.require("velocity", 3, file)
                                                             : snapshot.require("pressure", 1, file);
-  std::vector<size_t> fluid;
-  std::vector<double> value;
+  ParticleValues out;
   for (size_t i = 0; i < snapshot.points.size(); ++i) {
     if (kind[i] != 0) continue;
-    fluid.push_back(i);
+    out.fluid.push_back(i);
     if (o.field == ParticleField::Pressure) {
-      value.push_back(field.values[i]);
+      out.value.push_back(field.values[i]);
     } else {
       const double* v = &field.values[3 * i];
-      value.push_back(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+      out.value.push_back(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
     }
   }
   double lo = o.low, hi = o.high;
@@ -103,8 +102,8 @@ Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, cons
     // gradient. Particles beyond take the end colours.
     lo = 0.0;
     hi = 1.0;
-    if (!value.empty()) {
-      std::vector<double> sorted = value;
+    if (!out.value.empty()) {
+      std::vector<double> sorted = out.value;
       const size_t n = sorted.size();
       const size_t ilo = static_cast<size_t>(std::floor(0.005 * double(n - 1)));
       const size_t ihi = static_cast<size_t>(std::ceil(0.995 * double(n - 1)));
@@ -115,6 +114,16 @@ Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, cons
     }
     if (!(hi > lo)) { lo = 0; hi = 1; }
   }
+  out.low = lo;
+  out.high = hi;
+  return out;
+}
+
+Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, const ParticlePictureOptions& o) {
+  const ParticleValues pv = particle_values(snapshot, o);
+  const std::vector<size_t>& fluid = pv.fluid;
+  const std::vector<double>& value = pv.value;
+  const double lo = pv.low, hi = pv.high;
   // 2D: the plane. 3D: the whole fill seen from above (x-y) and from the front (x-z), side by side.
   std::vector<Raster> views;
   if (mask.dimension == 2) {

@@ -27,6 +27,11 @@ void Raster::set(int x, int y, Rgb c) {
   data_[p] = c.r, data_[p + 1] = c.g, data_[p + 2] = c.b;
 }
 
+void Raster::set_row(int y, const std::uint8_t* rgb) {
+  if (y < 0 || y >= h_) return;
+  std::memcpy(data_.data() + size_t(y) * size_t(w_) * 3, rgb, size_t(w_) * 3);
+}
+
 Rgb Raster::get(int x, int y) const {
   const size_t p = (size_t(y) * size_t(w_) + size_t(x)) * 3;
   return {data_[p], data_[p + 1], data_[p + 2]};
@@ -110,6 +115,7 @@ std::vector<std::uint8_t> encode_png(const Raster& image) {
     std::memcpy(dst + size_t(image.height() - 1 - y) * row, image.rgb().data() + size_t(y) * row, row);
   vtkNew<vtkPNGWriter> w;
   w->SetInputData(img);
+  w->SetCompressionLevel(1);  // half the time of the default 5, for a tenth more bytes
   w->WriteToMemoryOn();
   w->Write();
   vtkUnsignedCharArray* out = w->GetResult();

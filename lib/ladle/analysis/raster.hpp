@@ -22,6 +22,8 @@ class Raster {
   int width() const { return w_; }
   int height() const { return h_; }
   void set(int x, int y, Rgb c);
+  /// Copies one row of width() RGB pixels.
+  void set_row(int y, const std::uint8_t* rgb);
   Rgb get(int x, int y) const;
   void fill_rect(int x0, int y0, int x1, int y1, Rgb c);  ///< inclusive corners
   void rect_outline(int x0, int y0, int x1, int y1, Rgb c, int thickness = 1);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numeric>
 #include <sstream>
 
@@ -188,15 +189,36 @@ void write_gate_velocity_plot(std::ostream& o, const RunAnalysis& r) {
   o << svg_line_plot(p);
 }
 
-/// The snapshot pictures with their colour legend.
+/// The snapshot pictures with their colour legend, the views, the animation and ParaView.
 void write_fill_pictures(std::ostream& o, const RunAnalysis& r) {
-  o << "<h2>The fill</h2>\n<p class=\"note\">Legend:<span class=\"swatch\" style=\"background:#2d6ec8\"></span>metal"
-       "<span class=\"swatch\" style=\"background:#ebebeb\"></span>vented air"
-       "<span class=\"swatch\" style=\"background:#e62828\"></span>entrapped pore (P = id)"
-       "<span class=\"swatch\" style=\"background:#ffa500\"></span>below resolution"
-       "<span class=\"swatch\" style=\"background:#6e6e6e\"></span>mold"
-    << (r.dimension == 3 ? ". 3D: mid-plane slices normal to z, y and x." : "") << "</p>\n";
+  o << "<h2>The fill</h2>\n<p class=\"note\">Legend:<span class=\"swatch\" style=\"background:#2d6ec8\"></span>metal";
+  if (r.pictures_rendered)
+    o << "<span class=\"swatch\" style=\"background:#ffffff\"></span>vented air"
+         "<span class=\"swatch\" style=\"background:linear-gradient(90deg,#7d32d7,#facd28,#cd1414)\"></span>entrapped pore "
+         "(P = id), coloured by its air's gauge pressure, suction to compressed"
+         "<span class=\"swatch\" style=\"background:#f07800\"></span>below resolution"
+         "<span class=\"swatch\" style=\"background:#9ea3ad\"></span>mold"
+      << (r.dimension == 3 ? ". 3D: the metal's surface over the translucent mold, isometric." : "") << "</p>\n";
+  else
+    o << "<span class=\"swatch\" style=\"background:#ebebeb\"></span>vented air"
+         "<span class=\"swatch\" style=\"background:#e62828\"></span>entrapped pore (P = id)"
+         "<span class=\"swatch\" style=\"background:#ffa500\"></span>below resolution"
+         "<span class=\"swatch\" style=\"background:#6e6e6e\"></span>mold"
+      << (r.dimension == 3 ? ". 3D: mid-plane slices normal to z, y and x." : "") << "</p>\n";
+  if (!r.pictures_note.empty()) o << "<p class=\"note\" id=\"pictures-note\">" << html_escape(r.pictures_note) << "</p>\n";
   for (const auto& pic : r.pictures) o << img(pic);
+  for (const auto& pic : r.view_pictures) o << img(pic);
+  if (!r.animation.empty())
+    o << "<figure><img id=\"img-animation\" alt=\"the fill, animated\" src=\"" << html_escape(r.animation)
+      << "\"><figcaption>The fill, one frame per snapshot (<a href=\"" << html_escape(r.animation)
+      << "\">" << html_escape(r.animation) << "</a>; PNG frames in pictures/frames/)</figcaption></figure>\n";
+  if (!r.paraview_script.empty()) {
+    const std::string name = std::filesystem::path(r.paraview_script).filename().string();
+    o << "<p id=\"paraview\">The whole run in ParaView (particles, metal surface, pores, fill time, mold): "
+         "<code>paraview --script="
+      << html_escape(r.paraview_script) << "</code> (<a href=\"" << html_escape(name) << "\">" << html_escape(name)
+      << "</a>)</p>\n";
+  }
 }
 
 /// The fill-time picture and the table of the (at most 20) last-to-fill regions.
@@ -234,11 +256,18 @@ std::string air_pressure_text(const RunAnalysis& r, const TrackedPore& p) {
   return air ? f("%.3g", (air->pressure - r.atmospheric_pressure) / 1e3) : std::string("&ndash;");
 }
 
+/// A link to the pore's close-up (render/post_pictures.hpp), or a dash where it has none.
+std::string pore_picture_link(const RunAnalysis& r, int id) {
+  const auto it = r.pore_pictures.find(id);
+  if (it == r.pore_pictures.end()) return "&ndash;";
+  return "<a href=\"" + html_escape(it->second) + "\">P" + std::to_string(id) + "</a>";
+}
+
 void write_pore_table(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   o << "<h2>Pores</h2>\n<table id=\"table-pores\"><tr><th>id</th><th class=\"l\">status</th><th>born (s)</th>"
        "<th>ended (s)</th><th class=\"l\">history</th><th>max volume ("
     << vu.name << ")</th><th>last volume (" << vu.name << ")</th><th>eq. diameter (mm)</th><th>centroid (mm)</th>"
-       "<th>air, last (kPa gauge)</th></tr>\n";
+       "<th>air, last (kPa gauge)</th><th class=\"l\">close-up</th></tr>\n";
   for (const auto& p : r.tracker.pores()) {
     const std::string status = p.open ? "<span class=\"warn\">trapped</span>" : html_escape(p.closure);
     o << "<tr><td>" << p.id << "</td><td class=\"l\">" << status << "</td><td>" << f("%.4g", p.birth_time) << "</td><td>"
@@ -246,7 +275,7 @@ void write_pore_table(std::ostream& o, const RunAnalysis& r, const Units& vu) {
       << pore_history_text(p) << "</td><td>" << f("%.4g", p.max_volume * vu.scale) << "</td><td>"
       << f("%.4g", p.last().region.volume * vu.scale) << "</td><td>" << f("%.3g", p.last().equivalent_diameter * 1e3)
       << "</td><td>" << centroid_mm(p.last().region.centroid, r.dimension) << "</td><td>" << air_pressure_text(r, p)
-      << "</td></tr>\n";
+      << "</td><td class=\"l\">" << pore_picture_link(r, p.id) << "</td></tr>\n";
   }
   o << "</table>\n";
   if (r.tracker.pores().empty()) o << "<p>No entrapped air pore at any snapshot.</p>\n";

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Self-contained HTML reports: inline SVG plots, PNG pictures as base64 data URIs, no script,
-/// no external resource. Element ids: plot-fill, plot-pores, plot-gates, img-fill-N,
-/// img-fill-time, table-pores, table-summary; compare report: compare-basis, compare-warnings,
-/// table-ranking, plot-compare-fill.
+/// HTML reports: inline SVG plots, PNG pictures as base64 data URIs, no script. A run's report
+/// links what ladle-post's renderer wrote beside it (the animation, the pores' close-ups,
+/// post/pictures/) and the ParaView script. Element ids: plot-fill, plot-pores, plot-gates,
+/// img-fill-N, img-fill-time, img-view-NAME, img-animation, pictures-note, paraview,
+/// table-pores, table-summary; compare report: compare-basis, compare-warnings, table-ranking,
+/// plot-compare-fill.
 #include <string>
 #include <vector>
 

@@ -99,6 +99,8 @@ struct RunAnalyzer::State {
   std::vector<std::uint8_t> last_wet;
   AirRegions last_air;
   std::vector<int> last_ids;
+  Particles last_particles;
+  double last_wet_fraction = 0;
   std::vector<std::pair<double, std::string>> pvd;
   int frame = 0;
   State(const CaseConfig& c, CavityMask m, PostOptions o) : config(c), options(std::move(o)), fill_time(m) {
@@ -210,6 +212,7 @@ void RunAnalyzer::add(double time, const Particles& particles) {
   }
   ++s.frame;
 
+  int picture = -1;
   while (s.next_level < s.picture_levels.size() && row.wet_fraction >= s.picture_levels[s.next_level]) {
     Picture p;
     p.id = "img-fill-" + std::to_string(r.pictures.size() + 1);
@@ -218,9 +221,24 @@ void RunAnalyzer::add(double time, const Particles& particles) {
         "t = " + printf_string("%.4g", time) + " s, fill " + printf_string("%.1f", 100 * row.wet_fraction) + " %";
     p.png = encode_png(render_occupancy(mask, wet, air, ids));
     r.pictures.push_back(std::move(p));
+    picture = int(r.pictures.size()) - 1;
     // Skip levels passed by the same snapshot.
     while (s.next_level < s.picture_levels.size() && row.wet_fraction >= s.picture_levels[s.next_level]) ++s.next_level;
   }
+  if (s.options.on_snapshot) {
+    SnapshotView v;
+    v.time = time;
+    v.wet_fraction = row.wet_fraction;
+    v.picture = picture;
+    v.mask = &mask;
+    v.wet = &wet;
+    v.air = &air;
+    v.pore_ids = &ids;
+    v.particles = &particles;
+    s.options.on_snapshot(v);
+    s.last_particles = particles;
+  }
+  s.last_wet_fraction = row.wet_fraction;
   s.last_wet = std::move(wet);
   s.last_air = std::move(air);
   s.last_ids = std::move(ids);
@@ -239,6 +257,19 @@ RunAnalysis RunAnalyzer::finish() {
                 printf_string("%.1f", 100 * r.final_fill()) + " %";
     p.png = encode_png(render_occupancy(mask, s.last_wet, s.last_air, s.last_ids));
     r.pictures.push_back(std::move(p));
+    if (s.options.on_snapshot) {
+      SnapshotView v;
+      v.time = r.times.back();
+      v.wet_fraction = s.last_wet_fraction;
+      v.picture = int(r.pictures.size()) - 1;
+      v.final = true;
+      v.mask = &mask;
+      v.wet = &s.last_wet;
+      v.air = &s.last_air;
+      v.pore_ids = &s.last_ids;
+      v.particles = &s.last_particles;
+      s.options.on_snapshot(v);
+    }
   }
   r.fill_time = s.fill_time.times();
   r.late = last_to_fill(mask, r.fill_time, r.late_fraction, &r.late_label);

@@ -6,6 +6,8 @@
 /// analyze_case() does the whole job from a case file's outputs.
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,12 +21,28 @@
 
 namespace ladle::analysis {
 
+/// One analysed snapshot, for a caller that draws its own pictures of the fill
+/// (PostOptions::on_snapshot; ladle-post's rendered pictures, render/post_pictures.hpp).
+struct SnapshotView {
+  double time = 0;
+  double wet_fraction = 0;
+  int picture = -1;     ///< index in RunAnalysis::pictures of the report picture of this snapshot, or -1
+  bool final = false;   ///< finish()'s call for the last snapshot's picture (add() has seen it already)
+  const CavityMask* mask = nullptr;
+  const std::vector<std::uint8_t>* wet = nullptr;  ///< per cell
+  const AirRegions* air = nullptr;
+  const std::vector<int>* pore_ids = nullptr;      ///< per region of `air`: tracked pore id, -1 none
+  const Particles* particles = nullptr;
+};
+
 struct PostOptions {
   double fill_threshold = -1;   ///< fill fraction counted as "filled"; < 0: 0.98 * stop_fill_fraction
   double late_fraction = 0.05;  ///< share of the cavity volume called "last to fill"
   double gate_depth_dx = 1.5;   ///< gate slab depth, in dx
   std::filesystem::path snapshot_dir;  ///< where occupancy_NNNNNN.vti go; empty: not written
   bool progress = true;         ///< ladle::Progress on stderr while reading snapshots
+  /// Called for every snapshot after its analysis, and once more by finish() (view.final).
+  std::function<void(const SnapshotView&)> on_snapshot;
 };
 
 /// One row of fill.csv.
@@ -85,6 +103,13 @@ struct RunAnalysis {
   double time_filled = -1;          ///< first time the wet fraction reached fill_threshold, < 0 never
   std::vector<Picture> pictures;    ///< the fill at a few times
   Picture fill_time_picture;
+  // Rendered extras (render/post_pictures.hpp), paths relative to the post directory.
+  std::vector<Picture> view_pictures;        ///< the last moment and the fill time in the case's [post] views
+  std::map<int, std::string> pore_pictures;  ///< pore id -> its close-up
+  std::string animation;                     ///< the fill as an animated picture
+  std::string paraview_script;               ///< the ParaView state script (absolute), linked by its file name
+  bool pictures_rendered = false;            ///< pictures/fill/fill time by the renderer, not the plain grid
+  std::string pictures_note;                 ///< how the pictures were made (or why they are the plain ones)
 
   double final_fill() const { return fill.empty() ? 0.0 : fill.back().wet_fraction; }
   /// Pores open at the end (still trapped).

@@ -24,13 +24,23 @@ void write_atomically(const std::filesystem::path& path,
   }
 }
 
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+namespace {
+void write_data_atomically(const std::filesystem::path& path, const char* data, std::size_t size) {
   write_atomically(path, [&](const std::filesystem::path& temp) {
     std::ofstream out(temp, std::ios::binary);
-    out << text;
+    out.write(data, std::streamsize(size));
     out.close();
     if (!out) throw std::runtime_error("cannot write " + temp.string());
   });
+}
+}  // namespace
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+  write_data_atomically(path, text.data(), text.size());
+}
+
+void write_bytes_atomically(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
+  write_data_atomically(path, reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 void check_output_directory(const std::filesystem::path& dir, const std::string& file, const std::string& place) {

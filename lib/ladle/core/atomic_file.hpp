@@ -2,9 +2,11 @@
 #pragma once
 /// Atomic writes: every output goes to `<name>.tmp.<pid>` first and is renamed over the final
 /// name only when complete, so a crash or a full disk never leaves a half-written file.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace ladle {
 
@@ -15,6 +17,8 @@ void write_atomically(const std::filesystem::path& path,
 
 /// Writes `text` to `path` atomically.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
+/// Writes `bytes` to `path` atomically (pictures).
+void write_bytes_atomically(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 
 /// Checks, without creating anything, that `dir` could be created and written: its nearest
 /// existing ancestor must be a writable folder. Throws InputError(file, place, ...) otherwise, so

@@ -120,6 +120,10 @@ struct FluidBlock {
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();  ///< m, 3D coordinates
 };
 
+/// A camera of ladle-post's rendered pictures ([post] views): the isometric view, or one looking
+/// along an axis of the run, with "up" against gravity and "front" facing the viewer.
+enum class PictureView { Isometric, Top, Bottom, Front, Back, Left, Right };
+
 enum class AirModelChoice {
   Bubbles,  ///< every closed dry region is a bubble of air with a uniform pressure (air/air_model.hpp)
   None,     ///< dry regions are vacuum: the metal fills them freely (the model before issue 15)

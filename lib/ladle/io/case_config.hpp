@@ -78,6 +78,8 @@ struct CaseConfig {
 
   // [post]
   Real critical_gate_velocity = 0.5; ///< m/s (Campbell, aluminium alloys)
+  std::string post_views = "top, front";  ///< as written: ladle-post's 3D cameras besides the isometric
+  std::vector<PictureView> picture_views = {PictureView::Top, PictureView::Front};  ///< post_views, parsed
 
   std::vector<Gate> gates;
   std::vector<Vent> vents;

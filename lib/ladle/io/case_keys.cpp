@@ -289,6 +289,10 @@ std::vector<CaseKey> output_keys() {
       {.section = "post", .name = "critical_gate_velocity", .type = T::Quantity, .quantity = Q::Velocity,
        .meaning = "gate speeds above it are flagged (about 0.5 m/s for aluminium alloys, after Campbell)",
        .bind = member<&CaseConfig::critical_gate_velocity>()},
+      {.section = "post", .name = "views", .type = T::Text,
+       .meaning = "ladle-post's 3D pictures: the cameras besides the isometric one, comma-separated words of "
+                  "top, bottom, front, back, left, right (up is against gravity); \"\" for none",
+       .bind = member<&CaseConfig::post_views>()},
   };
 }
 

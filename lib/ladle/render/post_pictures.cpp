@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: MIT
+#include "ladle/render/post_pictures.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "ladle/core/atomic_file.hpp"
+#include "ladle/core/text.hpp"
+#include "ladle/render/animation.hpp"
+#include "ladle/render/scene.hpp"
+
+namespace ladle::render {
+namespace {
+
+using analysis::Picture;
+using analysis::Raster;
+
+const char* view_word(PictureView v) {
+  switch (v) {
+    case PictureView::Isometric: return "isometric";
+    case PictureView::Top: return "top";
+    case PictureView::Bottom: return "bottom";
+    case PictureView::Front: return "front";
+    case PictureView::Back: return "back";
+    case PictureView::Left: return "left";
+    case PictureView::Right: return "right";
+  }
+  return "isometric";
+}
+
+/// A moment as the renderer draws it, with each pore's box for its close-up.
+struct Moment {
+  double time = 0;
+  FillScene scene;
+  std::vector<std::pair<Vec3, Vec3>> boxes;  ///< per scene.pore_ids
+  std::vector<Real> volumes;                 ///< per scene.pore_ids
+  Real resolution_volume = 0;                ///< (2 dx)^d: smaller air is below resolution
+};
+
+/// Close-ups are drawn of pores that once held ten resolution volumes ((2 dx)^d, ten dry
+/// cells' worth of the opening's threshold): the many specks below that are one or two cells on
+/// a close-up and took two thirds of the rendering time of the seed fill (106 pores).
+constexpr double kCloseupResolutionVolumes = 10.0;
+
+}  // namespace
+
+struct PostPictures::State {
+  CavityMask mask;
+  std::vector<analysis::SolverBubble> bubbles;
+  PicturePlan plan;
+  Renderer renderer;
+  std::optional<WebpAnimation> animation;
+  std::vector<std::vector<std::uint8_t>> frame_png;
+  std::vector<std::pair<int, std::vector<std::uint8_t>>> moment_png;  ///< report picture index, PNG
+  std::vector<Picture> views;
+  std::vector<std::pair<int, std::vector<std::uint8_t>>> closeups;   ///< pore id, PNG
+  std::optional<Moment> previous;
+  std::map<int, Real> largest;  ///< pore id -> its largest volume so far
+  double seconds = 0;
+
+  State(const CavityMask& m, std::vector<analysis::SolverBubble> b, PicturePlan p)
+      : mask(m), bubbles(std::move(b)), plan(std::move(p)), renderer(m) {}
+
+  /// A frame of the given longest side in the cavity's shape (2D), or of the plan's shape (3D).
+  Frame frame(int side, PictureView view = PictureView::Isometric) const {
+    Frame f;
+    f.up = plan.up;
+    f.view = view;
+    if (mask.dimension == 3) {
+      f.width = side;
+      f.height = side * plan.height / plan.width;
+    } else {
+      const double aspect = double(mask.cells[0]) / mask.cells[1];
+      f.width = aspect >= 1 ? side : std::max(200, int(side * aspect));
+      f.height = aspect >= 1 ? std::max(200, int(side / aspect)) : side;
+    }
+    f.width += f.width % 2;  // even sizes: the animation's chroma planes
+    f.height += f.height % 2;
+    return f;
+  }
+
+  Moment moment(const analysis::SnapshotView& v) const {
+    Moment m;
+    m.time = v.time;
+    m.scene.wet = *v.wet;
+    m.resolution_volume = v.air->resolution_volume;
+    const auto& air = *v.air;
+    const auto& ids = *v.pore_ids;
+    m.scene.air.assign(v.wet->size(), kNoAir);
+    for (size_t c = 0; c < air.label.size(); ++c) {
+      const int l = air.label[c];
+      if (l < 0) continue;
+      const auto kind = air.regions[size_t(l)].kind;
+      m.scene.air[c] = kind == analysis::AirKind::Pore ? ids[size_t(l)]
+                       : kind == analysis::AirKind::Vented ? kVentedAir : kBelowResolution;
+    }
+    const bool two_d = mask.dimension == 2;
+    for (size_t r = 0; r < air.regions.size(); ++r) {
+      if (air.regions[r].kind != analysis::AirKind::Pore || ids[r] <= 0) continue;
+      const auto& g = air.regions[r];
+      const analysis::SolverBubble* b = analysis::bubble_of_pore(bubbles, v.time, g);
+      const double gauge = b ? b->pressure - plan.atmospheric_pressure : std::nan("");
+      m.scene.pore_ids.push_back(ids[r]);
+      m.scene.pore_gauge_pressure.push_back(gauge);
+      m.boxes.emplace_back(g.bbox_min, g.bbox_max);
+      m.volumes.push_back(g.volume);
+      std::string text = "P" + std::to_string(ids[r]) + "  " +
+                         printf_string("%.4g", g.volume * (two_d ? 1e6 : 1e9)) + (two_d ? " mm²" : " mm³");
+      if (std::isfinite(gauge)) text += printf_string("  %+.3g kPa", gauge / 1e3);
+      m.scene.labels.push_back({g.centroid, text});
+    }
+    m.scene.title = printf_string("t = %.3f s   %.1f %% full", v.time, 100 * v.wet_fraction);
+    return m;
+  }
+
+  void closeup(const Moment& m, size_t k) {
+    if (largest[m.scene.pore_ids[k]] < kCloseupResolutionVolumes * m.resolution_volume) return;
+    const auto& [lo, hi] = m.boxes[k];
+    const Vec3 margin = Vec3::Constant(std::max((hi - lo).maxCoeff(), 8 * mask.spacing));
+    Frame f = frame(420);
+    f.has_focus = true;
+    f.focus_min = lo - margin;
+    f.focus_max = hi + margin;
+    if (mask.dimension == 2) f.focus_min.z() = f.focus_max.z() = 0;
+    if (mask.dimension == 2) f.width = 420, f.height = 420;
+    FillScene s = m.scene;
+    s.labels = {m.scene.labels[k]};  // its own label only: neighbours' labels would overlap it
+    s.title = "P" + std::to_string(s.pore_ids[k]) + printf_string(" at t = %.3f s", m.time);
+    closeups.emplace_back(s.pore_ids[k], analysis::encode_png(renderer.fill(s, f)));
+  }
+};
+
+PostPictures::PostPictures(const CavityMask& mask, std::vector<analysis::SolverBubble> bubbles, PicturePlan plan)
+    : s_(std::make_unique<State>(mask, std::move(bubbles), std::move(plan))) {}
+
+PostPictures::~PostPictures() = default;
+
+double PostPictures::seconds() const { return s_->seconds; }
+
+void PostPictures::on_snapshot(const analysis::SnapshotView& v) {
+  State& s = *s_;
+  const auto start = std::chrono::steady_clock::now();
+  Moment m = s.moment(v);
+  for (size_t k = 0; k < m.scene.pore_ids.size(); ++k)
+    s.largest[m.scene.pore_ids[k]] = std::max(s.largest[m.scene.pore_ids[k]], m.volumes[k]);
+  if (!v.final) {
+    if (s.plan.animation) {
+      Frame f = s.frame(s.plan.frame_side);
+      f.depth_peeling = false;
+      FillScene unlabelled = m.scene;  // the frames are small: the title only
+      unlabelled.labels.clear();
+      const Raster pic = s.renderer.fill(unlabelled, f);
+      if (!s.animation) s.animation.emplace(f.width, f.height, s.plan.frame_ms);
+      s.animation->add(pic);
+      s.frame_png.push_back(analysis::encode_png(pic));
+    }
+    // Pores last seen in the previous snapshot get their close-up from it.
+    if (s.previous) {
+      const std::set<int> now(m.scene.pore_ids.begin(), m.scene.pore_ids.end());
+      for (size_t k = 0; k < s.previous->scene.pore_ids.size(); ++k)
+        if (!now.count(s.previous->scene.pore_ids[k])) s.closeup(*s.previous, k);
+    }
+  }
+  if (v.picture >= 0) {
+    const Frame f = s.frame(s.mask.dimension == 3 ? s.plan.width : 1400);
+    s.moment_png.emplace_back(v.picture, analysis::encode_png(s.renderer.fill(m.scene, f)));
+  }
+  if (v.final) {
+    for (size_t k = 0; k < m.scene.pore_ids.size(); ++k) s.closeup(m, k);
+    if (s.mask.dimension == 3)
+      for (PictureView view : s.plan.views) {
+        Picture p;
+        p.id = std::string("img-view-") + view_word(view);
+        p.time = v.time;
+        p.caption = m.scene.title + ", " + view_word(view) + " view";
+        p.png = analysis::encode_png(s.renderer.fill(m.scene, s.frame(s.plan.width, view)));
+        s.views.push_back(std::move(p));
+      }
+  }
+  s.previous = std::move(m);
+  s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PostPictures::finish(analysis::RunAnalysis& run, const std::filesystem::path& post_dir) {
+  State& s = *s_;
+  const auto start = std::chrono::steady_clock::now();
+  const auto dir = post_dir / "pictures";
+  ensure_writable_directory(dir, "pictures");
+  // An earlier run's close-ups and frames would be read as this one's.
+  for (const auto& folder : {dir, dir / "frames"}) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("pore_", 0) == 0 || name.rfind("frame_", 0) == 0) std::filesystem::remove(e.path(), ec);
+    }
+  }
+  for (auto& [index, png] : s.moment_png) {
+    if (index < 0 || size_t(index) >= run.pictures.size()) continue;
+    Picture& p = run.pictures[size_t(index)];
+    p.png = std::move(png);
+    write_bytes_atomically(dir / ("fill_" + std::to_string(index + 1) + ".png"), p.png);
+  }
+  // The fill time, with the last-to-fill regions and the trapped pores marked.
+  std::vector<Label> marks;
+  for (size_t k = 0; k < run.late.size() && k < 5; ++k) marks.push_back({run.late[k].centroid, "L" + std::to_string(k + 1)});
+  for (const auto* p : run.trapped()) marks.push_back({p->last().region.centroid, "P" + std::to_string(p->id)});
+  const std::string title = "fill time (first time wet)";
+  const int side = s.mask.dimension == 3 ? s.plan.width : 1400;
+  run.fill_time_picture.png = analysis::encode_png(s.renderer.fill_time(run.fill_time, marks, title, s.frame(side)));
+  write_bytes_atomically(dir / "fill_time.png", run.fill_time_picture.png);
+  if (s.mask.dimension == 3)
+    for (PictureView view : s.plan.views) {
+      Picture p;
+      p.id = std::string("img-view-") + view_word(view) + "-fill-time";
+      p.caption = std::string("Fill time, ") + view_word(view) + " view";
+      p.png = analysis::encode_png(s.renderer.fill_time(run.fill_time, marks, title, s.frame(side, view)));
+      s.views.push_back(std::move(p));
+    }
+  for (const Picture& p : s.views) write_bytes_atomically(dir / (p.id.substr(4) + ".png"), p.png);
+  run.view_pictures = std::move(s.views);
+  for (const auto& [id, png] : s.closeups) {
+    const std::string name = "pictures/pore_" + std::to_string(id) + ".png";
+    write_bytes_atomically(post_dir / name, png);
+    run.pore_pictures[id] = name;
+  }
+  if (s.animation && s.animation->frames() > 0) {
+    std::filesystem::create_directories(dir / "frames");
+    for (size_t k = 0; k < s.frame_png.size(); ++k)
+      write_bytes_atomically(dir / "frames" / printf_string("frame_%04zu.png", k), s.frame_png[k]);
+    write_bytes_atomically(dir / "fill.webp", s.animation->finish());
+    run.animation = "pictures/fill.webp";
+  }
+  s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.pictures_rendered = true;
+  run.pictures_note = printf_string("Pictures rendered by VTK's OpenGL renderer in %.1f s.", s.seconds);
+}
+
+}  // namespace ladle::render
