@@ -33,6 +33,7 @@ set(LADLE_VTK_IO_LIBRARIES VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::
 find_package(X11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebp)
+pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # the tests decode the animation
 set(LADLE_RENDER_LIBRARIES ${LADLE_RENDER_VTK_MODULES} X11::X11 PkgConfig::WEBP)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)

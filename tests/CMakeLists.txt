@@ -21,7 +21,7 @@ function(ladle_test module)
   gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core io kernels neighbors physics voids air boundary inlet domain integrate geometry analysis validation tools fuzz)
+foreach(module core io kernels neighbors physics voids air boundary inlet domain integrate geometry analysis render validation tools fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

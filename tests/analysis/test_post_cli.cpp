@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ladle/analysis/raster.hpp"
 #include "ladle/io/point_cloud.hpp"
 
 namespace fs = std::filesystem;
@@ -22,8 +23,8 @@ std::string slurp(const fs::path& p) {
 }
 
 /// Writes case.toml, mesh/cavity.vti and run/particles*.vtp for a 2D 40 x 40 mm box filling
-/// from below; `hole` leaves a 5 x 5 mm void in the fluid (an entrapped pore).
-fs::path make_case(const fs::path& dir, bool hole, bool write_run = true, bool write_mesh = true) {
+/// from below; `hole` leaves a hole_mm x hole_mm void in the fluid (an entrapped pore).
+fs::path make_case(const fs::path& dir, bool hole, bool write_run = true, bool write_mesh = true, double hole_mm = 5) {
   fs::remove_all(dir);
   fs::create_directories(dir / "out" / "mesh");
   fs::create_directories(dir / "out" / "run");
@@ -92,7 +93,8 @@ max = [40, 42, 10]
       auto& id = pc.fields[5];
       for (double y = 0.5 * dx; y < level; y += dx)
         for (double x = 0.5 * dx; x < 0.04; x += dx) {
-          if (hole && t >= 0.8 && x > 0.010 && x < 0.015 && y > 0.005 && y < 0.010) continue;
+          const double side = 1e-3 * hole_mm;
+          if (hole && t >= 0.8 && x > 0.010 && x < 0.010 + side && y > 0.005 && y < 0.005 + side) continue;
           pc.points.emplace_back(x, y, 0);
           vel.values.insert(vel.values.end(), {0.0, 0.02, 0.0});
           rho.values.push_back(1000);
@@ -158,6 +160,85 @@ TEST_F(PostCli, AnalysesARun) {
     EXPECT_TRUE(fs::exists(post / f)) << f;
   // No temporary left behind.
   for (const auto& e : fs::directory_iterator(post)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos);
+}
+
+TEST_F(PostCli, RendersPicturesAnAnimationCloseUpsAndAParaviewScript) {
+  // An 8 mm pore: 64 mm2, over the close-ups' ten resolution volumes (10 x 4 mm2).
+  const fs::path c = make_case(base / "rendered", true, true, true, 8);
+  Result r = run(c.string() + " --pictures 2", base);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  const fs::path post = base / "rendered" / "out" / "post";
+  for (const char* f : {"pictures/fill.webp", "pictures/frames/frame_0000.png", "pictures/frames/frame_0009.png",
+                        "pictures/fill_1.png", "pictures/fill_time.png", "pictures/particles_speed_t2.000.png",
+                        "open_in_paraview.py"})
+    EXPECT_TRUE(fs::exists(post / f)) << f;
+  EXPECT_FALSE(fs::exists(post / "pictures/frames/frame_0010.png")) << "one frame per snapshot";
+  const std::string html = slurp(post / "report.html");
+  EXPECT_NE(html.find("id=\"img-animation\""), std::string::npos);
+  EXPECT_NE(html.find("paraview --script=" + fs::absolute(post / "open_in_paraview.py").lexically_normal().string()),
+            std::string::npos);
+  // The pore table links the trapped pore's close-up, which exists.
+  const auto at = html.find("href=\"pictures/pore_");
+  ASSERT_NE(at, std::string::npos) << "no close-up link";
+  const std::string link = html.substr(at + 6, html.find('"', at + 6) - at - 6);
+  EXPECT_TRUE(fs::exists(post / link)) << link;
+  EXPECT_NE(html.find("Pictures rendered by VTK"), std::string::npos);
+  // The 2D speed picture draws discs over the mold: far more than a few dots of colour.
+  const analysis::Raster speed = analysis::read_png((post / "pictures/particles_speed_t2.000.png").string());
+  EXPECT_GE(speed.width(), 1000);
+}
+
+TEST_F(PostCli, ReportShowsEveryPictureInChromiumAtDesktopAndPhoneWidth) {
+  const char* chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) GTEST_SKIP() << "no /usr/bin/chromium";
+  const fs::path c = make_case(base / "browsed", true, true, true, 8);
+  ASSERT_EQ(run(c.string(), base).code, 0);
+  const fs::path post = fs::absolute(base / "browsed" / "out" / "post");
+  for (int width : {1200, 390}) {
+    // A page that frames the report at the width and writes, once it has loaded, how many of
+    // its pictures (the animation and the data-URI ones) decoded, and how far it overflows.
+    const fs::path page = post / ("check_" + std::to_string(width) + ".html");
+    std::ofstream(page) << "<!DOCTYPE html><html><body><script>\n"
+                           "const f = document.createElement('iframe');\n"
+                           "f.style.width = '" << width << "px'; f.style.height = '900px'; f.src = 'report.html';\n"
+                           "f.onload = () => setTimeout(() => {\n"
+                           "  const d = f.contentDocument, imgs = [...d.images];\n"
+                           "  const broken = imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.id);\n"
+                           "  const over = Math.max(0, d.documentElement.scrollWidth - f.contentWindow.innerWidth);\n"
+                           "  const wide = [...d.body.querySelectorAll('*')].filter(e => e.getBoundingClientRect().right > "
+                           "f.contentWindow.innerWidth + 1).map(e => e.tagName + '#' + e.id).slice(0, 5);\n"
+                           "  document.body.setAttribute('data-result', 'images=' + imgs.length + ' broken=[' + broken + '] "
+                           "overflow=' + over + ' wide=' + wide);\n"
+                           "}, 300);\n"
+                           "document.body.appendChild(f);\n</script></body></html>\n";
+    const std::string cmd = std::string(chromium) +
+                            " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-sync"
+                            " --no-first-run --allow-file-access-from-files --virtual-time-budget=5000 --user-data-dir=" +
+                            (base / "profile").string() + " --dump-dom file://" + page.string() + " > " +
+                            (base / "dom.html").string() + " 2> /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::string dom = slurp(base / "dom.html");
+    const auto at = dom.find("data-result=\"");
+    ASSERT_NE(at, std::string::npos) << width << ": " << dom.substr(0, 400);
+    const std::string result = dom.substr(at + 13, dom.find('"', at + 13) - at - 13);
+    EXPECT_NE(result.find("broken=[]"), std::string::npos) << width << ": " << result;
+    EXPECT_NE(result.find("overflow=0"), std::string::npos) << width << ": " << result;
+    EXPECT_EQ(result.find("images=0 "), std::string::npos) << result;
+  }
+}
+
+TEST_F(PostCli, NoPicturesKeepsThePlainOnesAndNeedsNoDisplay) {
+  const fs::path c = make_case(base / "plain", true);
+  Result r = run(c.string() + " --no-pictures", base);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path post = base / "plain" / "out" / "post";
+  EXPECT_FALSE(fs::exists(post / "pictures" / "fill.webp"));
+  const std::string html = slurp(post / "report.html");
+  EXPECT_NE(html.find("id=\"img-fill-1\""), std::string::npos);
+  EXPECT_NE(html.find("turned off (--no-pictures)"), std::string::npos);
+  EXPECT_EQ(html.find("img-animation"), std::string::npos);
+  EXPECT_TRUE(fs::exists(post / "open_in_paraview.py"));
 }
 
 TEST_F(PostCli, ComparesRuns) {

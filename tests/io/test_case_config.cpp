@@ -89,6 +89,21 @@ TEST(CaseConfig, SoundSpeedIsAutoOrAQuantity) {
   EXPECT_DOUBLE_EQ(n.sound_speed, 30.0);
 }
 
+TEST(CaseConfig, PictureViewsAreWordsOfTheAxes) {
+  auto with = [](const std::string& value) { return std::string(kMinimal) + "\n[post]\nviews = " + value + "\n"; };
+  EXPECT_EQ(parse_case(kMinimal, "case.toml", "/base").picture_views,
+            (std::vector<PictureView>{PictureView::Top, PictureView::Front}));  // the default
+  EXPECT_EQ(parse_case(with("\" bottom,left , right\""), "case.toml", "/base").picture_views,
+            (std::vector<PictureView>{PictureView::Bottom, PictureView::Left, PictureView::Right}));
+  EXPECT_TRUE(parse_case(with("\"\""), "case.toml", "/base").picture_views.empty());
+  EXPECT_EQ(error_of(with("\"top, sideways\"")),
+            "case.toml: post.views: 'sideways' is not a view (top, bottom, front, back, left, right)");
+  EXPECT_EQ(error_of(with("\"top, top\"")), "case.toml: post.views: names 'top' twice");
+  // The resolved case keeps them.
+  const CaseConfig r = parse_case(resolved_case_toml(parse_case(with("\"back\""), "case.toml", "/base")), "r.toml", "/");
+  EXPECT_EQ(r.picture_views, std::vector<PictureView>{PictureView::Back});
+}
+
 TEST(CaseConfig, UnknownKeyIsNamed) {
   std::string text = std::string(kMinimal) + "\n[fluid]\ndensty = 1000\n";
   EXPECT_EQ(error_of(text), "case.toml: fluid.densty (line 22): unknown key");

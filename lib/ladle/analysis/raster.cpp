@@ -11,6 +11,7 @@
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -122,6 +123,26 @@ std::vector<std::uint8_t> encode_png(const Raster& image) {
   if (!out || out->GetNumberOfTuples() == 0) throw std::runtime_error("PNG encoding failed");
   const auto* p = out->GetPointer(0);
   return std::vector<std::uint8_t>(p, p + out->GetNumberOfTuples() * out->GetNumberOfComponents());
+}
+
+Raster read_png(const std::string& file) {
+  vtkNew<vtkPNGReader> r;
+  if (!r->CanReadFile(file.c_str())) throw std::runtime_error(file + ": not a PNG file");
+  r->SetFileName(file.c_str());
+  r->Update();
+  vtkImageData* img = r->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  const int comps = img->GetNumberOfScalarComponents();
+  if (img->GetScalarType() != VTK_UNSIGNED_CHAR || comps < 3) throw std::runtime_error(file + ": not an 8-bit RGB PNG");
+  Raster out(dims[0], dims[1]);
+  const auto* px = static_cast<const unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)
+    for (int x = 0; x < dims[0]; ++x) {
+      const unsigned char* p = px + size_t(comps) * (size_t(y) * dims[0] + x);
+      out.set(x, dims[1] - 1 - y, Rgb{p[0], p[1], p[2]});  // VTK's rows start at the bottom
+    }
+  return out;
 }
 
 std::string base64_encode(const std::vector<std::uint8_t>& in) {

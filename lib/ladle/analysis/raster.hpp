@@ -41,6 +41,8 @@ class Raster {
 
 /// PNG bytes of the image.
 std::vector<std::uint8_t> encode_png(const Raster& image);
+/// The RGB image of a PNG file (its alpha dropped); throws std::runtime_error naming the file.
+Raster read_png(const std::string& file);
 std::string base64_encode(const std::vector<std::uint8_t>& bytes);
 /// "data:image/png;base64,..."
 std::string png_data_uri(const std::vector<std::uint8_t>& png);

@@ -38,7 +38,8 @@ body{font-family:sans-serif;margin:24px;max-width:1200px;color:#222}
 h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:2em}
 table{border-collapse:collapse;margin:8px 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}
 th{background:#f2f2f2}td.l,th.l{text-align:left}figure{display:inline-block;margin:8px;vertical-align:top}
-figcaption{font-size:.85em;color:#444;max-width:600px}.warn{color:#b00;font-weight:bold}.note{color:#555;font-size:.9em}
+figcaption{font-size:.85em;color:#444;max-width:600px}img,svg.plot{max-width:100%;height:auto}
+table{display:block;overflow-x:auto;max-width:100%}figure{max-width:100%}code{word-break:break-all}.warn{color:#b00;font-weight:bold}.note{color:#555;font-size:.9em}
 .swatch{display:inline-block;width:12px;height:12px;border:1px solid #888;vertical-align:middle;margin:0 4px 0 12px}
 </style>
 )";

@@ -443,8 +443,13 @@ Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
         rgb->SetTypedComponent(p, 2, c.b);
       }
       surf->GetPointData()->SetScalars(rgb);
+      vtkNew<vtkWindowedSincPolyDataFilter> smooth;  // the cells' steps, as for the metal
+      smooth->SetInputData(surf);
+      smooth->SetNumberOfIterations(12);
+      smooth->SetPassBand(0.1);
+      smooth->NormalizeCoordinatesOn();
       vtkNew<vtkPolyDataNormals> normals;
-      normals->SetInputData(surf);
+      normals->SetInputConnection(smooth->GetOutputPort());
       vtkNew<vtkPolyDataMapper> pm;
       pm->SetInputConnection(normals->GetOutputPort());
       pm->SetColorModeToDirectScalars();
