@@ -5,7 +5,7 @@
 set(LADLE_REFDATA "${CMAKE_SOURCE_DIR}/data/refdata")
 
 function(ladle_test module)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "ENV_MODIFICATION" "SOURCES;LIBS" ${ARGN})
   add_executable(test_${module} ${T_SOURCES})
   # A module's tests link that module (and what it names in LIBS): they see what it reaches.
   set(own)
@@ -18,7 +18,13 @@ function(ladle_test module)
     LADLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LADLE_REFDATA="${LADLE_REFDATA}"
     LADLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # One thread per test: ctest runs two tests at once on the 2-core machines.
-  gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
+  # ENV_MODIFICATION: one "VAR=set:value" for the module's tests (CMake's ENVIRONMENT_MODIFICATION).
+  set(modification)
+  if(T_ENV_MODIFICATION)
+    set(modification ENVIRONMENT_MODIFICATION "${T_ENV_MODIFICATION}")
+  endif()
+  gtest_discover_tests(test_${module} PROPERTIES LABELS ${module} ENVIRONMENT OMP_NUM_THREADS=1 ${modification}
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(module core io kernels neighbors physics voids air boundary inlet domain integrate geometry analysis render validation tools fuzz)
