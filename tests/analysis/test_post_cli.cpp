@@ -171,6 +171,7 @@ TEST_F(PostCli, RendersPicturesAnAnimationCloseUpsAndAParaviewScript) {
   const fs::path post = base / "rendered" / "out" / "post";
   for (const char* f : {"pictures/fill.webp", "pictures/frames/frame_0000.png", "pictures/frames/frame_0009.png",
                         "pictures/fill_1.png", "pictures/fill_time.png", "pictures/particles_speed_t2.000.png",
+                        "pictures/fill_t2.000.png",
                         "open_in_paraview.py"})
     EXPECT_TRUE(fs::exists(post / f)) << f;
   EXPECT_FALSE(fs::exists(post / "pictures/frames/frame_0010.png")) << "one frame per snapshot";

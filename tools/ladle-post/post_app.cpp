@@ -150,6 +150,12 @@ int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& o
     plan.views = config.picture_views;
     plan.up = picture_up(config);
     plan.atmospheric_pressure = config.air.atmospheric_pressure;
+    if (!options.picture_times.empty() && std::filesystem::exists(config.run_dir() / "particles.pvd")) {
+      // the metal at the particle pictures' snapshots
+      const auto series = read_pvd(config.run_dir() / "particles.pvd");
+      for (double t : options.picture_times)
+        if (!series.empty()) plan.timed_snapshots.push_back(int(nearest_snapshot(series, t)));
+    }
     auto bubbles = analysis::read_bubbles_csv(config.run_dir() / "bubbles.csv");
     p.on_snapshot = [&pictures, plan, bubbles = std::move(bubbles)](const analysis::SnapshotView& v) {
       if (!pictures) pictures = std::make_unique<render::PostPictures>(*v.mask, bubbles, plan);

@@ -227,6 +227,7 @@ void RunAnalyzer::add(double time, const Particles& particles) {
   }
   if (s.options.on_snapshot) {
     SnapshotView v;
+    v.index = s.frame - 1;  // counted above
     v.time = time;
     v.wet_fraction = row.wet_fraction;
     v.picture = picture;
@@ -259,6 +260,7 @@ RunAnalysis RunAnalyzer::finish() {
     r.pictures.push_back(std::move(p));
     if (s.options.on_snapshot) {
       SnapshotView v;
+      v.index = s.frame - 1;
       v.time = r.times.back();
       v.wet_fraction = s.last_wet_fraction;
       v.picture = int(r.pictures.size()) - 1;

@@ -24,6 +24,7 @@ namespace ladle::analysis {
 /// One analysed snapshot, for a caller that draws its own pictures of the fill
 /// (PostOptions::on_snapshot; ladle-post's rendered pictures, render/post_pictures.hpp).
 struct SnapshotView {
+  int index = 0;        ///< the snapshot's place in particles.pvd (0, 1, ...)
   double time = 0;
   double wet_fraction = 0;
   int picture = -1;     ///< index in RunAnalysis::pictures of the report picture of this snapshot, or -1

@@ -58,6 +58,7 @@ struct PostPictures::State {
   std::vector<std::pair<int, std::vector<std::uint8_t>>> moment_png;  ///< report picture index, PNG
   std::vector<Picture> views;
   std::vector<std::pair<int, std::vector<std::uint8_t>>> closeups;   ///< pore id, PNG
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> timed;  ///< file name, PNG
   std::optional<Moment> previous;
   std::map<int, Real> largest;  ///< pore id -> its largest volume so far
   double seconds = 0;
@@ -165,10 +166,11 @@ void PostPictures::on_snapshot(const analysis::SnapshotView& v) {
         if (!now.count(s.previous->scene.pore_ids[k])) s.closeup(*s.previous, k);
     }
   }
-  if (v.picture >= 0) {
-    const Frame f = s.frame(s.mask.dimension == 3 ? s.plan.width : 1400);
-    s.moment_png.emplace_back(v.picture, analysis::encode_png(s.renderer.fill(m.scene, f)));
-  }
+  const Frame big = s.frame(s.mask.dimension == 3 ? s.plan.width : 1400);
+  if (v.picture >= 0) s.moment_png.emplace_back(v.picture, analysis::encode_png(s.renderer.fill(m.scene, big)));
+  const auto& timed = s.plan.timed_snapshots;
+  if (!v.final && std::find(timed.begin(), timed.end(), v.index) != timed.end())
+    s.timed.emplace_back(printf_string("fill_t%.3f.png", v.time), analysis::encode_png(s.renderer.fill(m.scene, big)));
   if (v.final) {
     for (size_t k = 0; k < m.scene.pore_ids.size(); ++k) s.closeup(m, k);
     if (s.mask.dimension == 3)
@@ -221,6 +223,7 @@ void PostPictures::finish(analysis::RunAnalysis& run, const std::filesystem::pat
       s.views.push_back(std::move(p));
     }
   for (const Picture& p : s.views) write_bytes_atomically(dir / (p.id.substr(4) + ".png"), p.png);
+  for (const auto& [name, png] : s.timed) write_bytes_atomically(dir / name, png);
   run.view_pictures = std::move(s.views);
   for (const auto& [id, png] : s.closeups) {
     const std::string name = "pictures/pore_" + std::to_string(id) + ".png";

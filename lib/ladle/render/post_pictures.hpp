@@ -5,7 +5,8 @@
 /// - the report's moments (25, 50, 75 % full and the last snapshot), isometric in 3D;
 /// - the last moment and the fill time again in each of the case's [post] views;
 /// - a close-up of every pore at the last snapshot it was seen in;
-/// - one frame per snapshot, for post/pictures/frames/ and the animated post/pictures/fill.webp.
+/// - one frame per snapshot, for post/pictures/frames/ and the animated post/pictures/fill.webp;
+/// - the snapshots that --pictures names, as pictures/fill_t<time>.png.
 /// finish() puts them into the RunAnalysis for the report and writes the files.
 #include <filesystem>
 #include <memory>
@@ -24,6 +25,9 @@ struct PicturePlan {
   int frame_side = 720;            ///< an animation frame's longest side
   int frame_ms = 120;              ///< each snapshot's time in the animation
   bool animation = true;
+  /// Snapshots (their place in particles.pvd) to draw as pictures/fill_t<time>.png besides the
+  /// report's moments (ladle-post --pictures: the metal beside the particles at those times).
+  std::vector<int> timed_snapshots;
   Real atmospheric_pressure = 101325;
 };
 
