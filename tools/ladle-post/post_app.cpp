@@ -174,8 +174,8 @@ int run_post_app(const std::filesystem::path& case_file, const PostAppOptions& o
     std::fprintf(out, "  outputs               %s (report.html, pores.json, pores.csv, fill.csv, gates.csv, fill_time.vti%s)\n",
                  dir.string().c_str(), options.write_snapshots ? ", occupancy.pvd" : "");
     if (pictures)
-      std::fprintf(out, "  pictures              %s (rendered in %.1f s; the fill: %s)\n", (dir / "pictures").string().c_str(),
-                   pictures->seconds(), run.animation.empty() ? "none" : (dir / run.animation).string().c_str());
+      std::fprintf(out, "  pictures              %s (rendered in %s; the fill: %s)\n", (dir / "pictures").string().c_str(),
+                   pictures->timing().c_str(), run.animation.empty() ? "none" : (dir / run.animation).string().c_str());
     std::fprintf(out, "  in ParaView           paraview --script=%s\n", run.paraview_script.c_str());
   }
   return 0;

@@ -3,6 +3,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -32,6 +37,10 @@ const char* view_word(PictureView v) {
   return "isometric";
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 /// A moment as the renderer draws it, with each pore's box for its close-up.
 struct Moment {
   double time = 0;
@@ -48,11 +57,27 @@ constexpr double kCloseupResolutionVolumes = 10.0;
 
 }  // namespace
 
+/// What the drawing thread is handed: a snapshot's moment, or the fill time at the end.
+struct Job {
+  enum class Kind { Snapshot, FillTime, Stop } kind = Kind::Snapshot;
+  Moment moment;
+  int index = 0, picture = -1;
+  bool final = false;
+  std::vector<double> fill_time;
+  std::vector<Label> marks;
+  static Job of(Kind k) {
+    Job j;
+    j.kind = k;
+    return j;
+  }
+};
+
 struct PostPictures::State {
   CavityMask mask;
   std::vector<analysis::SolverBubble> bubbles;
   PicturePlan plan;
-  Renderer renderer;
+  std::optional<Renderer> renderer;  ///< made and used by the drawing thread alone (its GL context)
+  std::optional<Picture> fill_time_png;
   std::optional<WebpAnimation> animation;
   std::vector<std::vector<std::uint8_t>> frame_png;
   std::vector<std::pair<int, std::vector<std::uint8_t>>> moment_png;  ///< report picture index, PNG
@@ -62,9 +87,62 @@ struct PostPictures::State {
   std::optional<Moment> previous;
   std::map<int, Real> largest;  ///< pore id -> its largest volume so far
   double seconds = 0;
+  double frame_seconds = 0, closeup_seconds = 0;  ///< of `seconds`
+
+  // The drawing thread: it draws one snapshot while the analysis reads the next.
+  std::thread worker;
+  std::mutex lock;
+  std::condition_variable changed;
+  std::deque<Job> jobs;
+  std::exception_ptr error;
 
   State(const CavityMask& m, std::vector<analysis::SolverBubble> b, PicturePlan p)
-      : mask(m), bubbles(std::move(b)), plan(std::move(p)), renderer(m) {}
+      : mask(m), bubbles(std::move(b)), plan(std::move(p)) {
+    worker = std::thread([this] { work(); });
+  }
+  ~State() {
+    if (worker.joinable()) {
+      push(Job::of(Job::Kind::Stop));
+      worker.join();
+    }
+  }
+
+  /// Queues a job; waits while two are queued, so that moments do not pile up in memory.
+  void push(Job job) {
+    std::unique_lock<std::mutex> l(lock);
+    changed.wait(l, [&] { return jobs.size() < 2 || error; });
+    jobs.push_back(std::move(job));
+    changed.notify_all();
+  }
+
+  void work() {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> l(lock);
+        changed.wait(l, [&] { return !jobs.empty(); });
+        job = std::move(jobs.front());
+        jobs.pop_front();
+        changed.notify_all();
+      }
+      if (job.kind == Job::Kind::Stop) return;
+      if (error) continue;  // drain: the first error is rethrown by finish()
+      try {
+        const auto start = std::chrono::steady_clock::now();
+        if (!renderer) renderer.emplace(mask);
+        if (job.kind == Job::Kind::Snapshot) draw(job);
+        else draw_fill_time(job);
+        seconds += seconds_since(start);
+      } catch (...) {
+        std::lock_guard<std::mutex> l(lock);
+        error = std::current_exception();
+        changed.notify_all();
+      }
+    }
+  }
+
+  void draw(Job& job);
+  void draw_fill_time(const Job& job);
 
   /// A frame of the given longest side in the cavity's shape (2D), or of the plan's shape (3D).
   Frame frame(int side, PictureView view = PictureView::Isometric) const {
@@ -131,7 +209,9 @@ struct PostPictures::State {
     FillScene s = m.scene;
     s.labels = {m.scene.labels[k]};  // its own label only: neighbours' labels would overlap it
     s.title = "P" + std::to_string(s.pore_ids[k]) + printf_string(" at t = %.3f s", m.time);
-    closeups.emplace_back(s.pore_ids[k], analysis::encode_png(renderer.fill(s, f)));
+    const auto start = std::chrono::steady_clock::now();
+    closeups.emplace_back(s.pore_ids[k], analysis::encode_png(renderer->fill(s, f)));
+    closeup_seconds += seconds_since(start);
   }
 };
 
@@ -140,24 +220,38 @@ PostPictures::PostPictures(const CavityMask& mask, std::vector<analysis::SolverB
 
 PostPictures::~PostPictures() = default;
 
-double PostPictures::seconds() const { return s_->seconds; }
+std::string PostPictures::timing() const {
+  return printf_string("%.1f s (%zu frames %.1f s, %zu close-ups %.1f s, the rest %.1f s)", s_->seconds,
+                       s_->frame_png.size(), s_->frame_seconds, s_->closeups.size(), s_->closeup_seconds,
+                       s_->seconds - s_->frame_seconds - s_->closeup_seconds);
+}
 
 void PostPictures::on_snapshot(const analysis::SnapshotView& v) {
-  State& s = *s_;
-  const auto start = std::chrono::steady_clock::now();
-  Moment m = s.moment(v);
+  Job job;
+  job.moment = s_->moment(v);
+  job.index = v.index;
+  job.picture = v.picture;
+  job.final = v.final;
+  s_->push(std::move(job));
+}
+
+void PostPictures::State::draw(Job& job) {
+  State& s = *this;
+  Moment& m = job.moment;
   for (size_t k = 0; k < m.scene.pore_ids.size(); ++k)
     s.largest[m.scene.pore_ids[k]] = std::max(s.largest[m.scene.pore_ids[k]], m.volumes[k]);
-  if (!v.final) {
+  if (!job.final) {
     if (s.plan.animation) {
+      const auto frame_start = std::chrono::steady_clock::now();
       Frame f = s.frame(s.plan.frame_side);
       f.depth_peeling = false;
       FillScene unlabelled = m.scene;  // the frames are small: the title only
       unlabelled.labels.clear();
-      const Raster pic = s.renderer.fill(unlabelled, f);
+      const Raster pic = s.renderer->fill(unlabelled, f);
       if (!s.animation) s.animation.emplace(f.width, f.height, s.plan.frame_ms);
       s.animation->add(pic);
       s.frame_png.push_back(analysis::encode_png(pic));
+      s.frame_seconds += seconds_since(frame_start);
     }
     // Pores last seen in the previous snapshot get their close-up from it.
     if (s.previous) {
@@ -167,28 +261,53 @@ void PostPictures::on_snapshot(const analysis::SnapshotView& v) {
     }
   }
   const Frame big = s.frame(s.mask.dimension == 3 ? s.plan.width : 1400);
-  if (v.picture >= 0) s.moment_png.emplace_back(v.picture, analysis::encode_png(s.renderer.fill(m.scene, big)));
+  if (job.picture >= 0) s.moment_png.emplace_back(job.picture, analysis::encode_png(s.renderer->fill(m.scene, big)));
   const auto& timed = s.plan.timed_snapshots;
-  if (!v.final && std::find(timed.begin(), timed.end(), v.index) != timed.end())
-    s.timed.emplace_back(printf_string("fill_t%.3f.png", v.time), analysis::encode_png(s.renderer.fill(m.scene, big)));
-  if (v.final) {
+  if (!job.final && std::find(timed.begin(), timed.end(), job.index) != timed.end())
+    s.timed.emplace_back(printf_string("fill_t%.3f.png", m.time), analysis::encode_png(s.renderer->fill(m.scene, big)));
+  if (job.final) {
     for (size_t k = 0; k < m.scene.pore_ids.size(); ++k) s.closeup(m, k);
     if (s.mask.dimension == 3)
       for (PictureView view : s.plan.views) {
         Picture p;
         p.id = std::string("img-view-") + view_word(view);
-        p.time = v.time;
+        p.time = m.time;
         p.caption = m.scene.title + ", " + view_word(view) + " view";
-        p.png = analysis::encode_png(s.renderer.fill(m.scene, s.frame(s.plan.width, view)));
+        p.png = analysis::encode_png(s.renderer->fill(m.scene, s.frame(s.plan.width, view)));
         s.views.push_back(std::move(p));
       }
   }
   s.previous = std::move(m);
-  s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// The fill time, with the last-to-fill regions and the trapped pores marked, and in the views.
+void PostPictures::State::draw_fill_time(const Job& job) {
+  const std::string title = "fill time (first time wet)";
+  const int side = mask.dimension == 3 ? plan.width : 1400;
+  fill_time_png.emplace();
+  fill_time_png->png = analysis::encode_png(renderer->fill_time(job.fill_time, job.marks, title, frame(side)));
+  if (mask.dimension == 3)
+    for (PictureView view : plan.views) {
+      Picture p;
+      p.id = std::string("img-view-") + view_word(view) + "-fill-time";
+      p.caption = std::string("Fill time, ") + view_word(view) + " view";
+      p.png = analysis::encode_png(renderer->fill_time(job.fill_time, job.marks, title, frame(side, view)));
+      views.push_back(std::move(p));
+    }
 }
 
 void PostPictures::finish(analysis::RunAnalysis& run, const std::filesystem::path& post_dir) {
   State& s = *s_;
+  Job fill_time = Job::of(Job::Kind::FillTime);
+  fill_time.fill_time = run.fill_time;
+  for (size_t k = 0; k < run.late.size() && k < 5; ++k)
+    fill_time.marks.push_back({run.late[k].centroid, "L" + std::to_string(k + 1)});
+  for (const auto* p : run.trapped()) fill_time.marks.push_back({p->last().region.centroid, "P" + std::to_string(p->id)});
+  s.push(std::move(fill_time));
+  s.push(Job::of(Job::Kind::Stop));
+  s.worker.join();
+  if (s.error) std::rethrow_exception(s.error);
+
   const auto start = std::chrono::steady_clock::now();
   const auto dir = post_dir / "pictures";
   ensure_writable_directory(dir, "pictures");
@@ -206,22 +325,10 @@ void PostPictures::finish(analysis::RunAnalysis& run, const std::filesystem::pat
     p.png = std::move(png);
     write_bytes_atomically(dir / ("fill_" + std::to_string(index + 1) + ".png"), p.png);
   }
-  // The fill time, with the last-to-fill regions and the trapped pores marked.
-  std::vector<Label> marks;
-  for (size_t k = 0; k < run.late.size() && k < 5; ++k) marks.push_back({run.late[k].centroid, "L" + std::to_string(k + 1)});
-  for (const auto* p : run.trapped()) marks.push_back({p->last().region.centroid, "P" + std::to_string(p->id)});
-  const std::string title = "fill time (first time wet)";
-  const int side = s.mask.dimension == 3 ? s.plan.width : 1400;
-  run.fill_time_picture.png = analysis::encode_png(s.renderer.fill_time(run.fill_time, marks, title, s.frame(side)));
-  write_bytes_atomically(dir / "fill_time.png", run.fill_time_picture.png);
-  if (s.mask.dimension == 3)
-    for (PictureView view : s.plan.views) {
-      Picture p;
-      p.id = std::string("img-view-") + view_word(view) + "-fill-time";
-      p.caption = std::string("Fill time, ") + view_word(view) + " view";
-      p.png = analysis::encode_png(s.renderer.fill_time(run.fill_time, marks, title, s.frame(side, view)));
-      s.views.push_back(std::move(p));
-    }
+  if (s.fill_time_png) {
+    run.fill_time_picture.png = std::move(s.fill_time_png->png);
+    write_bytes_atomically(dir / "fill_time.png", run.fill_time_picture.png);
+  }
   for (const Picture& p : s.views) write_bytes_atomically(dir / (p.id.substr(4) + ".png"), p.png);
   for (const auto& [name, png] : s.timed) write_bytes_atomically(dir / name, png);
   run.view_pictures = std::move(s.views);
@@ -237,9 +344,9 @@ void PostPictures::finish(analysis::RunAnalysis& run, const std::filesystem::pat
     write_bytes_atomically(dir / "fill.webp", s.animation->finish());
     run.animation = "pictures/fill.webp";
   }
-  s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.seconds += seconds_since(start);
   run.pictures_rendered = true;
-  run.pictures_note = printf_string("Pictures rendered by VTK's OpenGL renderer in %.1f s.", s.seconds);
+  run.pictures_note = "Pictures rendered by VTK's OpenGL renderer in " + timing() + ", beside the analysis.";
 }
 
 }  // namespace ladle::render

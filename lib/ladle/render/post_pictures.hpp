@@ -10,6 +10,7 @@
 /// finish() puts them into the RunAnalysis for the report and writes the files.
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ladle/analysis/bubble_table.hpp"
@@ -44,8 +45,8 @@ class PostPictures {
   /// Replaces the report's plain pictures by the rendered ones (same ids and captions), adds the
   /// views, the close-ups and the animation to `run`, and writes them under post_dir/pictures.
   void finish(analysis::RunAnalysis& run, const std::filesystem::path& post_dir);
-  /// Seconds spent rendering and encoding so far.
-  double seconds() const;
+  /// The seconds spent rendering and encoding so far, in all and for the frames and close-ups.
+  std::string timing() const;
 
  private:
   struct State;
