@@ -105,17 +105,29 @@ void expect_like_stored(const Raster& pic, const std::string& name) {
   if (share >= 0.015) write_bytes_atomically(fs::path(testing::TempDir()) / ("ladle_" + name), analysis::encode_png(pic));
 }
 
+/// One display for the suite, as ladle-post has one for its run.
 class Render : public testing::Test {
  protected:
-  void SetUp() override {
+  static void SetUpTestSuite() {
     try {
-      display_ = std::make_unique<render::HeadlessDisplay>();
+      display_ = new render::HeadlessDisplay();
     } catch (const render::RenderUnavailable& e) {
-      GTEST_FAIL() << e.what();  // scripts/setup installs xvfb: a missing display is a failure here
+      why_ = e.what();
     }
   }
-  std::unique_ptr<render::HeadlessDisplay> display_;
+  static void TearDownTestSuite() {
+    delete display_;
+    display_ = nullptr;
+  }
+  void SetUp() override {
+    // scripts/setup installs xvfb: a missing display is a failure here, not a skip.
+    if (!display_) GTEST_FAIL() << why_;
+  }
+  static render::HeadlessDisplay* display_;
+  static std::string why_;
 };
+render::HeadlessDisplay* Render::display_ = nullptr;
+std::string Render::why_;
 
 }  // namespace
 

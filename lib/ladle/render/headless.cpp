@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,9 +37,12 @@ int start_xvfb(std::string* name) {
       dup2(null, 1);
       dup2(null, 2);
     }
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // a crashed ladle-post leaves no server behind
     const std::string fd = std::to_string(fds[1]);
-    // 2048 x 2048: the largest picture; depth 24 for true colour; no TCP listener.
-    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "2048x2048x24", "-nolisten", "tcp",
+    // 2048 x 2048: the largest picture; depth 24 for true colour; no TCP listener. -noreset:
+    // an X server resets when its last client leaves and refuses connections meanwhile
+    // (ECONNRESET), which failed one VTK window in six that followed another's closing.
+    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "2048x2048x24", "-nolisten", "tcp", "-noreset",
            static_cast<char*>(nullptr));
     _exit(127);
   }

@@ -50,9 +50,9 @@ struct Moment {
   Real resolution_volume = 0;                ///< (2 dx)^d: smaller air is below resolution
 };
 
-/// Close-ups are drawn of pores that once held ten resolution volumes ((2 dx)^d, ten dry
-/// cells' worth of the opening's threshold): the many specks below that are one or two cells on
-/// a close-up and took two thirds of the rendering time of the seed fill (106 pores).
+/// Close-ups are drawn of pores that once held ten resolution volumes ((2 dx)^d, the opening's
+/// threshold): the many specks below that are one or two cells on a close-up and took two
+/// thirds of the rendering time of the seed fill (106 pores). They set no pressure scale either.
 constexpr double kCloseupResolutionVolumes = 10.0;
 
 }  // namespace
@@ -188,10 +188,15 @@ struct PostPictures::State {
       m.boxes.emplace_back(g.bbox_min, g.bbox_max);
       m.volumes.push_back(g.volume);
       std::string text = "P" + std::to_string(ids[r]) + "  " +
-                         printf_string("%.4g", g.volume * (two_d ? 1e6 : 1e9)) + (two_d ? " mm²" : " mm³");
-      if (std::isfinite(gauge)) text += printf_string("  %+.3g kPa", gauge / 1e3);
+                         printf_string("%.0f", g.volume * (two_d ? 1e6 : 1e9)) + (two_d ? " mm²" : " mm³");
+      if (std::isfinite(gauge)) text += printf_string("  %+.2f kPa", gauge / 1e3);
       m.scene.labels.push_back({g.centroid, text});
     }
+    // The pressure scale: the largest |gauge| of the pores of ten resolution volumes or more. A
+    // collapsing speck's air may reach +100 kPa and would leave every real pore one colour.
+    for (size_t k = 0; k < m.scene.pore_ids.size(); ++k)
+      if (m.volumes[k] >= kCloseupResolutionVolumes * m.resolution_volume && std::isfinite(m.scene.pore_gauge_pressure[k]))
+        m.scene.pressure_scale = std::max(m.scene.pressure_scale, std::abs(m.scene.pore_gauge_pressure[k]));
     m.scene.title = printf_string("t = %.3f s   %.1f %% full", v.time, 100 * v.wet_fraction);
     return m;
   }

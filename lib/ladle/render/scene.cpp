@@ -163,14 +163,16 @@ vtkSmartPointer<vtkLookupTable> table_of(Rgb (*colour)(double), double lo, doubl
 
 Rgb viridis(double t) { return analysis::colour_map(t); }
 
-vtkSmartPointer<vtkScalarBarActor> colour_bar(vtkLookupTable* lut, const std::string& title) {
+vtkSmartPointer<vtkScalarBarActor> colour_bar(vtkLookupTable* lut, const std::string& title, int width) {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(lut);
   bar->SetTitle(title.c_str());
   bar->SetOrientationToHorizontal();
-  bar->SetNumberOfLabels(5);
-  bar->SetPosition(0.55, 0.02);
-  bar->SetPosition2(0.42, 0.10);
+  // Bottom right; a narrow picture (a tall 2D mold) gets a wider bar with fewer labels.
+  const bool narrow = width < 800;
+  bar->SetNumberOfLabels(narrow ? 3 : 5);
+  bar->SetPosition(narrow ? 0.25 : 0.55, 0.02);
+  bar->SetPosition2(narrow ? 0.72 : 0.42, 0.10);
   bar->SetUnconstrainedFontSize(true);
   for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
     p->SetColor(0.1, 0.1, 0.1);
@@ -309,9 +311,11 @@ struct Renderer::Impl {
       double d[3];
       r->GetDisplayPoint(d);
       if (d[0] < 0 || d[1] < 0 || d[0] > f.width || d[1] > f.height) continue;
-      const double text_width = 8.5 * double(l.text.size());
-      r->AddActor2D(text_actor(l.text, 15, std::clamp(d[0] + 6, 2.0, std::max(2.0, f.width - text_width)),
-                               std::clamp(d[1] + 6, 2.0, f.height - 22.0), true));
+      // Centred above the point (neighbours' labels overlap less, the pore's middle shows),
+      // kept inside the picture.
+      const double half = 4.3 * double(l.text.size());
+      r->AddActor2D(text_actor(l.text, 15, std::clamp(d[0] - half, 2.0, std::max(2.0, f.width - 2 * half)),
+                               std::clamp(d[1] + 12, 2.0, f.height - 22.0), true));
     }
     if (!title.empty()) r->AddActor2D(text_actor(title, 20, 12, f.height - 34, false));
     window->Render();
@@ -372,11 +376,12 @@ Renderer::~Renderer() = default;
 Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
   Impl& s = *impl_;
   const CavityMask& m = s.mask;
-  // The pressure colours' range: +-0.1 to +-5 kPa (a collapsing speck's air may reach 100 kPa
-  // and would take the whole scale); pores beyond take the end colours.
+  // The pressure colours' range (pores beyond take the end colours), at least +-0.1 kPa.
   double pmax = 100.0;
-  for (double p : scene.pore_gauge_pressure)
-    if (std::isfinite(p)) pmax = std::max(pmax, std::min(std::abs(p), 5000.0));
+  if (scene.pressure_scale > 0) pmax = std::max(pmax, scene.pressure_scale);
+  else
+    for (double p : scene.pore_gauge_pressure)
+      if (std::isfinite(p)) pmax = std::max(pmax, std::abs(p));
   auto gauge_of = [&](int id) {
     for (size_t k = 0; k < scene.pore_ids.size(); ++k)
       if (scene.pore_ids[k] == id) return scene.pore_gauge_pressure[k];
@@ -458,7 +463,7 @@ Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
       r->AddActor(pa);
     }
   }
-  if (!scene.pore_ids.empty() && !frame.has_focus) r->AddActor2D(colour_bar(lut, "pore air, kPa gauge"));
+  if (!scene.pore_ids.empty() && !frame.has_focus) r->AddActor2D(colour_bar(lut, "pore air, kPa gauge", frame.width));
   return s.finish(r, frame, scene.labels, scene.title);
 }
 
@@ -511,7 +516,7 @@ Raster Renderer::fill_time(const std::vector<double>& fill_time, const std::vect
     sa->SetMapper(sm);
     r->AddActor(sa);
   }
-  r->AddActor2D(colour_bar(lut, "fill time, s"));
+  r->AddActor2D(colour_bar(lut, "fill time, s", frame.width));
   return s.finish(r, frame, labels, title);
 }
 
@@ -553,7 +558,7 @@ Raster Renderer::particles(const ParticleScene& scene, const Frame& frame) {
   vtkNew<vtkActor> pa;
   pa->SetMapper(pm);
   r->AddActor(pa);
-  r->AddActor2D(colour_bar(lut, scene.value_name));
+  r->AddActor2D(colour_bar(lut, scene.value_name, frame.width));
   return s.finish(r, frame, {}, scene.title);
 }
 

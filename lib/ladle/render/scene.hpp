@@ -46,6 +46,8 @@ struct FillScene {
   std::vector<int> air;            ///< per cell: pore id (> 0), kNoAir, kVentedAir, kBelowResolution
   std::vector<int> pore_ids;       ///< the ids present, with their air's gauge pressure (Pa; NaN unknown)
   std::vector<double> pore_gauge_pressure;
+  /// The pressure colours' end, Pa (+-); 0: the largest |gauge pressure|. At least 100 Pa.
+  double pressure_scale = 0;
   std::vector<Label> labels;
   std::string title;
 };
