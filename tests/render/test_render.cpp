@@ -78,15 +78,29 @@ double non_white_share(const Raster& r) {
   return double(n) / (double(r.width()) * r.height());
 }
 
-/// The share of pixels within `tol` of colour `c` inside the rectangle [x0, x1) x [y0, y1).
-double share_of(const Raster& r, Rgb c, int tol, int x0, int x1, int y0, int y1) {
+/// The share of the pixels of [x0, x1) x [y0, y1) for which pred(colour) holds.
+template <class Pred>
+double share_where(const Raster& r, int x0, int x1, int y0, int y1, Pred pred) {
   size_t n = 0, all = 0;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x, ++all) {
-      const Rgb p = r.get(x, y);
-      n += std::abs(p.r - c.r) <= tol && std::abs(p.g - c.g) <= tol && std::abs(p.b - c.b) <= tol ? 1 : 0;
-    }
+    for (int x = x0; x < x1; ++x, ++all) n += pred(r.get(x, y)) ? 1 : 0;
   return all ? double(n) / double(all) : 0.0;
+}
+
+/// The share of pixels within `tol` of colour `c` inside the rectangle [x0, x1) x [y0, y1).
+double share_of(const Raster& r, Rgb c, int tol, int x0, int x1, int y0, int y1) {
+  return share_where(r, x0, x1, y0, y1, [&](Rgb p) {
+    return std::abs(p.r - c.r) <= tol && std::abs(p.g - c.g) <= tol && std::abs(p.b - c.b) <= tol;
+  });
+}
+
+/// The pore scene of `m` drawn isometric at width x height pixels.
+Raster draw_pore_scene(const CavityMask& m, int width, int height) {
+  render::Renderer r(m);
+  render::Frame f;
+  f.width = width;
+  f.height = height;
+  return r.fill(pore_scene(m), f);
 }
 
 /// Compares with the stored picture (or rewrites it). A broken camera, an empty picture or a
@@ -132,34 +146,19 @@ std::string Render::why_;
 }  // namespace
 
 TEST_F(Render, FillPicture3DLooksLikeItsStoredPicture) {
-  const CavityMask m = box_mask(40, 30, 20);
-  render::Renderer r(m);
-  render::Frame f;
-  f.width = 480;
-  f.height = 360;
-  const Raster pic = r.fill(pore_scene(m), f);
+  const Raster pic = draw_pore_scene(box_mask(40, 30, 20), 480, 360);
   ASSERT_EQ(pic.width(), 480);
   ASSERT_EQ(pic.height(), 360);
   EXPECT_GT(non_white_share(pic), 0.2);
   // The pore, red through the translucent blue metal: a picture that lost it differs from the
-  // stored one by less than the tolerance (it is 1 % of the pixels), so it is looked for.
-  size_t reddish = 0;
-  for (int y = 0; y < 300; ++y)  // above the colour bar
-    for (int x = 0; x < 480; ++x) {
-      const Rgb p = pic.get(x, y);
-      reddish += p.r > p.g + 25 && p.r > p.b + 5 ? 1 : 0;
-    }
-  EXPECT_GT(double(reddish) / (480 * 300), 0.006) << reddish;
+  // stored one by less than the tolerance (it is 1 % of the pixels), so it is looked for (above
+  // the colour bar).
+  EXPECT_GT(share_where(pic, 0, 480, 0, 300, [](Rgb p) { return p.r > p.g + 25 && p.r > p.b + 5; }), 0.006);
   expect_like_stored(pic, "fill_3d.png");
 }
 
 TEST_F(Render, FillPicture2DLooksLikeItsStoredPicture) {
-  const CavityMask m = box_mask(60, 40, 1);
-  render::Renderer r(m);
-  render::Frame f;
-  f.width = 480;
-  f.height = 320;
-  const Raster pic = r.fill(pore_scene(m), f);
+  const Raster pic = draw_pore_scene(box_mask(60, 40, 1), 480, 320);
   EXPECT_GT(non_white_share(pic), 0.3);
   // The pore at +2 kPa of a +-2 kPa scale takes the scale's red end.
   EXPECT_GT(share_of(pic, Rgb{205, 20, 20}, 30, 0, 480, 0, 320), 0.005);
@@ -181,13 +180,8 @@ TEST_F(Render, ViewsLookAlongTheirAxes) {
   render::Frame f;
   f.width = f.height = 300;
   auto metal_share = [](const Raster& pic, int x0, int x1, int y0, int y1) {
-    size_t n = 0, all = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x, ++all) {
-        const Rgb p = pic.get(x, y);
-        n += p.b > p.r + 40 ? 1 : 0;  // the metal's blue, through the translucent mold
-      }
-    return double(n) / double(all);
+    // the metal's blue, through the translucent mold
+    return share_where(pic, x0, x1, y0, y1, [](Rgb p) { return p.b > p.r + 40; });
   };
   f.view = PictureView::Front;
   const Raster front = r.fill(s, f);
