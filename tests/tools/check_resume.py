@@ -121,6 +121,13 @@ def main():
         truncated = len(present) == 2
         if truncated:
             os.truncate(present[-1], os.path.getsize(present[-1]) // 2)
+        # [post] keys are ladle-post's: changing them must not refuse the checkpoints.
+        with open(case) as f:
+            text = f.read()
+        post_keys = 'views = "back"\ncritical_gate_velocity = "0.7 m/s"\n'
+        text = text.replace("[post]\n", "[post]\n" + post_keys) if "[post]\n" in text else text + "\n[post]\n" + post_keys
+        with open(case, "w") as f:
+            f.write(text)
         p = subprocess.run([solve, case, "--resume"], env=env, capture_output=True, text=True)
         if p.returncode != 0:
             print("check_resume: the resumed run failed:", p.stderr)

@@ -80,7 +80,12 @@ std::uint64_t case_fingerprint(CaseConfig c) {
   c.output_dir.clear();
   c.mold_file.clear();
   c.case_file.clear();
-  const std::string text = resolved_case_toml(c);
+  // [post] is ladle-post's alone: a changed critical velocity or camera must not refuse a
+  // checkpoint. The views line is left out of the text, not set to its default, so that the
+  // checkpoints written before the key existed still resume.
+  c.critical_gate_velocity = CaseConfig{}.critical_gate_velocity;
+  std::string text = resolved_case_toml(c);
+  if (const auto at = text.find("\nviews = "); at != std::string::npos) text.erase(at + 1, text.find('\n', at + 1) - at);
   return fnv1a64(text.data(), text.size());
 }
 
