@@ -195,8 +195,8 @@ TEST_F(Render, ViewsLookAlongTheirAxes) {
 }
 
 TEST_F(Render, ParticlesAreDiscsOfTheirSize) {
-  // One particle of radius 4 mm at the middle of a 40 mm box: the camera fits the grid with an
-  // 8 % margin, so 400 pixels span 43.2 mm and the disc covers pi (4 mm * 400 / 43.2)^2 pixels.
+  // One particle of radius 4 mm in a 40 mm box: the camera fits the grid with a 12 % margin, so
+  // 400 pixels span 44.8 mm and the disc covers pi (4 mm * 400 / 44.8)^2 pixels.
   const CavityMask m = box_mask(40, 40, 1);
   render::Renderer r(m);
   render::ParticleScene s;
@@ -209,7 +209,7 @@ TEST_F(Render, ParticlesAreDiscsOfTheirSize) {
   f.width = f.height = 400;
   const Raster pic = r.particles(s, f);
   const Rgb top = analysis::colour_map(1.0);
-  const double expected = M_PI * std::pow(4.0 * 400 / 43.2, 2);
+  const double expected = M_PI * std::pow(4.0 * 400 / 44.8, 2);
   const double drawn = share_of(pic, top, 12, 0, 400, 0, 340) * 400 * 340;  // above the colour bar
   EXPECT_NEAR(drawn, expected, 0.08 * expected);
 }

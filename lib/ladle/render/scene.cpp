@@ -240,12 +240,14 @@ void place_camera(vtkRenderer* r, const Frame& f, bool two_d, const Vec3& lo, co
     half_d = std::max(half_d, std::abs(d.dot(eye)));
   }
   const double aspect = double(f.width) / f.height;
-  const double scale = 1.08 * std::max({half_h, half_w / aspect, 1e-9});
+  // A 12 % margin, and the picture's content moved down by 4 % of its height: the title's room.
+  const double scale = 1.12 * std::max({half_h, half_w / aspect, 1e-9});
   vtkCamera* cam = r->GetActiveCamera();
   cam->ParallelProjectionOn();
   const double dist = 4 * std::max({half_d, half_w, half_h, 1e-6});
-  cam->SetFocalPoint(centre.x(), centre.y(), centre.z());
-  const Vec3 pos = centre + dist * eye;
+  const Vec3 focus = centre + 0.08 * scale * up;
+  cam->SetFocalPoint(focus.x(), focus.y(), focus.z());
+  const Vec3 pos = focus + dist * eye;
   cam->SetPosition(pos.x(), pos.y(), pos.z());
   cam->SetViewUp(up.x(), up.y(), up.z());
   cam->SetParallelScale(scale);
