@@ -249,7 +249,7 @@ void PostPictures::State::draw(Job& job) {
     if (s.plan.animation) {
       const auto frame_start = std::chrono::steady_clock::now();
       Frame f = s.frame(s.plan.frame_side);
-      f.depth_peeling = false;
+      f.fine = false;
       FillScene unlabelled = m.scene;  // the frames are small: the title only
       unlabelled.labels.clear();
       const Raster pic = s.renderer->fill(unlabelled, f);

@@ -23,7 +23,7 @@ struct PicturePlan {
   std::vector<PictureView> views;  ///< besides the isometric one (3D)
   Vec3 up = Vec3::UnitZ();         ///< against gravity
   int width = 1280, height = 960;  ///< a 3D picture; 2D pictures take the cavity's shape within it
-  int frame_side = 720;            ///< an animation frame's longest side
+  int frame_side = 560;            ///< an animation frame's longest side
   int frame_ms = 120;              ///< each snapshot's time in the animation
   bool animation = true;
   /// Snapshots (their place in particles.pvd) to draw as pictures/fill_t<time>.png besides the

@@ -109,7 +109,7 @@ vtkSmartPointer<vtkImageData> float_image(const CavityMask& m, const CellBox& b,
 }
 
 /// The 0.5 iso-surface of a 0/1 field, smoothed (so that the dx/2 cells do not show as steps).
-vtkSmartPointer<vtkPolyData> smooth_iso_surface(vtkImageData* field, double blur_cells) {
+vtkSmartPointer<vtkPolyData> smooth_iso_surface(vtkImageData* field, double blur_cells, bool smooth_surface = true) {
   vtkSmartPointer<vtkImageData> input = field;
   vtkNew<vtkImageGaussianSmooth> blur;
   if (blur_cells > 0) {
@@ -126,6 +126,13 @@ vtkSmartPointer<vtkPolyData> smooth_iso_surface(vtkImageData* field, double blur
   iso->ComputeNormalsOff();
   iso->Update();
   if (iso->GetOutput()->GetNumberOfPoints() == 0) return iso->GetOutput();  // no metal yet
+  if (!smooth_surface) {
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputConnection(iso->GetOutputPort());
+    normals->SplittingOff();
+    normals->Update();
+    return normals->GetOutput();
+  }
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;
   smooth->SetInputConnection(iso->GetOutputPort());
   smooth->SetNumberOfIterations(12);
@@ -287,7 +294,7 @@ struct Renderer::Impl {
   vtkSmartPointer<vtkRenderer> begin(const Frame& f) {
     auto r = vtkSmartPointer<vtkRenderer>::New();
     r->SetBackground(1, 1, 1);
-    r->SetUseDepthPeeling(!two_d() && f.depth_peeling);  // the translucent 3D mold and metal
+    r->SetUseDepthPeeling(!two_d() && f.fine);  // the translucent 3D mold and metal
     r->SetMaximumNumberOfPeels(4);
     r->SetOcclusionRatio(0.0);
     auto& w = windows[{f.width, f.height}];
@@ -405,7 +412,8 @@ Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
     }));
   } else {
     r->AddActor(s.mold_actor(0.16));
-    auto metal = smooth_iso_surface(float_image(m, box, [&](Index c) { return double(scene.wet[size_t(c)]); }), 0.8);
+    auto metal =
+        smooth_iso_surface(float_image(m, box, [&](Index c) { return double(scene.wet[size_t(c)]); }), 0.8, frame.fine);
     vtkNew<vtkPolyDataMapper> mm;
     mm->SetInputData(metal);
     mm->ScalarVisibilityOff();

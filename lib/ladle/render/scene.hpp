@@ -24,9 +24,10 @@ struct Frame {
   int width = 1280, height = 960;  ///< pixels
   PictureView view = PictureView::Isometric;
   Vec3 up = Vec3::UnitZ();
-  /// false (animation frames): translucency without depth peeling, which takes llvmpipe six
-  /// passes over the screen; the order of overlapping translucent surfaces may then be wrong.
-  bool depth_peeling = true;
+  /// false (animation frames): translucency without depth peeling, which takes llvmpipe four
+  /// passes over the screen (the order of overlapping translucent surfaces may then be wrong),
+  /// and the metal's surface not smoothed after its blur (the cells' steps may show).
+  bool fine = true;
   bool has_focus = false;          ///< close-up: fit this box instead of the whole cavity
   Vec3 focus_min = Vec3::Zero(), focus_max = Vec3::Zero();
 };
