@@ -20,6 +20,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -181,6 +182,9 @@ vtkSmartPointer<vtkScalarBarActor> colour_bar(vtkLookupTable* lut, const std::st
   bar->SetPosition(narrow ? 0.25 : 0.55, 0.02);
   bar->SetPosition2(narrow ? 0.72 : 0.42, 0.10);
   bar->SetUnconstrainedFontSize(true);
+  bar->DrawBackgroundOn();  // legible over the metal
+  bar->GetBackgroundProperty()->SetColor(1, 1, 1);
+  bar->GetBackgroundProperty()->SetOpacity(0.85);
   for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
     p->SetColor(0.1, 0.1, 0.1);
     p->SetFontSize(16);
