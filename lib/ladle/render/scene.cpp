@@ -386,9 +386,79 @@ Renderer::Renderer(const CavityMask& mask) : impl_(std::make_unique<Impl>()) {
 
 Renderer::~Renderer() = default;
 
+namespace {
+
+/// The metal's surface, blue and half translucent so that the air inside it shows.
+vtkSmartPointer<vtkActor> metal_actor(const CavityMask& m, const CellBox& box, const FillScene& scene, bool fine) {
+  auto metal = smooth_iso_surface(float_image(m, box, [&](Index c) { return double(scene.wet[size_t(c)]); }), 0.8, fine);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(metal);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(kMetal[0], kMetal[1], kMetal[2]);
+  actor->GetProperty()->SetOpacity(0.55);
+  actor->GetProperty()->SetSpecular(0.3);
+  return actor;
+}
+
+/// Every pore's and every below-resolution pocket's surface in one pass of discrete flying
+/// edges, each point coloured by its region's `air_colour`; null where the box holds none.
+template <class Colour>
+vtkSmartPointer<vtkActor> air_actor(const CavityMask& m, const CellBox& box, const FillScene& scene, Colour air_colour) {
+  constexpr short kPocket = 32001;  // the label of the below-resolution cells
+  auto labels = padded_image(m, box);
+  vtkNew<vtkShortArray> code;
+  code->SetNumberOfTuples(labels->GetNumberOfPoints());
+  code->Fill(0);
+  bool any = false;
+  for_box_cells(m, box, [&](vtkIdType p, Index c) {
+    const int a = scene.air[size_t(c)];
+    if (a > 0 || a == kBelowResolution) {
+      code->SetValue(p, a > 0 ? short(std::min(a, 32000)) : kPocket);
+      any = true;
+    }
+  });
+  if (!any) return nullptr;
+  labels->GetPointData()->SetScalars(code);
+  vtkNew<vtkDiscreteFlyingEdges3D> iso;
+  iso->SetInputData(labels);
+  for (size_t v = 0; v < scene.pore_ids.size(); ++v) iso->SetValue(int(v), scene.pore_ids[v]);
+  iso->SetValue(int(scene.pore_ids.size()), kPocket);
+  iso->ComputeScalarsOn();
+  iso->Update();
+  vtkPolyData* surf = iso->GetOutput();
+  vtkDataArray* lab = surf->GetPointData()->GetScalars();
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(surf->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < surf->GetNumberOfPoints(); ++p) {
+    const int l = lab ? int(lab->GetTuple1(p)) : 0;
+    const Rgb c = air_colour(l == kPocket ? kBelowResolution : l);
+    rgb->SetTypedComponent(p, 0, c.r);
+    rgb->SetTypedComponent(p, 1, c.g);
+    rgb->SetTypedComponent(p, 2, c.b);
+  }
+  surf->GetPointData()->SetScalars(rgb);
+  vtkNew<vtkWindowedSincPolyDataFilter> smooth;  // the cells' steps, as for the metal
+  smooth->SetInputData(surf);
+  smooth->SetNumberOfIterations(12);
+  smooth->SetPassBand(0.1);
+  smooth->NormalizeCoordinatesOn();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(smooth->GetOutputPort());
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->SetColorModeToDirectScalars();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+}  // namespace
+
 Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
   Impl& s = *impl_;
-  const CavityMask& m = s.mask;
   // The pressure colours' range (pores beyond take the end colours), at least +-0.1 kPa.
   double pmax = 100.0;
   if (scene.pressure_scale > 0) pmax = std::max(pmax, scene.pressure_scale);
@@ -406,7 +476,6 @@ Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
     return std::isfinite(p) ? pressure_colour(p / pmax) : Rgb{230, 40, 40};
   };
   auto r = s.begin(frame);
-  auto lut = table_of(pressure_colour, -pmax / 1e3, pmax / 1e3, -1.0, 1.0);
   const CellBox box = s.box_of(frame);
   if (s.two_d()) {
     r->AddActor(s.cell_image(box, [&](Index c) -> Rgb {
@@ -416,67 +485,10 @@ Raster Renderer::fill(const FillScene& scene, const Frame& frame) {
     }));
   } else {
     r->AddActor(s.mold_actor(0.16));
-    auto metal =
-        smooth_iso_surface(float_image(m, box, [&](Index c) { return double(scene.wet[size_t(c)]); }), 0.8, frame.fine);
-    vtkNew<vtkPolyDataMapper> mm;
-    mm->SetInputData(metal);
-    mm->ScalarVisibilityOff();
-    vtkNew<vtkActor> ma;
-    ma->SetMapper(mm);
-    ma->GetProperty()->SetColor(kMetal[0], kMetal[1], kMetal[2]);
-    ma->GetProperty()->SetOpacity(0.55);
-    ma->GetProperty()->SetSpecular(0.3);
-    r->AddActor(ma);
-    // Pores: every region's surface in one pass, coloured by its label's air.
-    auto labels = padded_image(m, box);
-    vtkNew<vtkShortArray> code;
-    code->SetNumberOfTuples(labels->GetNumberOfPoints());
-    code->Fill(0);
-    bool any = false;
-    for_box_cells(m, box, [&](vtkIdType p, Index c) {
-      const int a = scene.air[size_t(c)];
-      if (a > 0 || a == kBelowResolution) {
-        code->SetValue(p, short(a > 0 ? std::min(a, 32000) : 32001));
-        any = true;
-      }
-    });
-    if (any) {
-      labels->GetPointData()->SetScalars(code);
-      std::vector<int> values(scene.pore_ids.begin(), scene.pore_ids.end());
-      values.push_back(32001);
-      vtkNew<vtkDiscreteFlyingEdges3D> iso;
-      iso->SetInputData(labels);
-      for (size_t v = 0; v < values.size(); ++v) iso->SetValue(int(v), values[v]);
-      iso->ComputeScalarsOn();
-      iso->Update();
-      vtkPolyData* surf = iso->GetOutput();
-      vtkDataArray* lab = surf->GetPointData()->GetScalars();
-      vtkNew<vtkUnsignedCharArray> rgb;
-      rgb->SetNumberOfComponents(3);
-      rgb->SetNumberOfTuples(surf->GetNumberOfPoints());
-      for (vtkIdType p = 0; p < surf->GetNumberOfPoints(); ++p) {
-        const int l = lab ? int(lab->GetTuple1(p)) : 0;
-        const Rgb c = air_colour(l == 32001 ? kBelowResolution : l);
-        rgb->SetTypedComponent(p, 0, c.r);
-        rgb->SetTypedComponent(p, 1, c.g);
-        rgb->SetTypedComponent(p, 2, c.b);
-      }
-      surf->GetPointData()->SetScalars(rgb);
-      vtkNew<vtkWindowedSincPolyDataFilter> smooth;  // the cells' steps, as for the metal
-      smooth->SetInputData(surf);
-      smooth->SetNumberOfIterations(12);
-      smooth->SetPassBand(0.1);
-      smooth->NormalizeCoordinatesOn();
-      vtkNew<vtkPolyDataNormals> normals;
-      normals->SetInputConnection(smooth->GetOutputPort());
-      vtkNew<vtkPolyDataMapper> pm;
-      pm->SetInputConnection(normals->GetOutputPort());
-      pm->SetColorModeToDirectScalars();
-      vtkNew<vtkActor> pa;
-      pa->SetMapper(pm);
-      r->AddActor(pa);
-    }
+    r->AddActor(metal_actor(s.mask, box, scene, frame.fine));
+    if (auto air = air_actor(s.mask, box, scene, air_colour)) r->AddActor(air);
   }
+  auto lut = table_of(pressure_colour, -pmax / 1e3, pmax / 1e3, -1.0, 1.0);
   if (!scene.pore_ids.empty() && !frame.has_focus) r->AddActor2D(colour_bar(lut, "pore air, kPa gauge", frame.width));
   return s.finish(r, frame, scene.labels, scene.title);
 }
