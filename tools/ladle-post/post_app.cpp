@@ -90,13 +90,7 @@ void write_particle_pictures(const CaseConfig& config, const PostAppOptions& opt
       scene.value_name = speed ? "speed, m/s" : "pressure, Pa";
       scene.radius = 0.5 * config.dx;
       scene.title = printf_string("t = %.3f s", time);
-      render::Frame frame;
-      frame.up = picture_up(config);
-      if (config.dimension == 2) {  // the cavity's shape, 1400 pixels on its longest side
-        const double aspect = double(mask.cells[0]) / mask.cells[1];
-        frame.width = aspect >= 1 ? 1400 : std::max(300, int(1400 * aspect));
-        frame.height = aspect >= 1 ? std::max(300, int(1400 / aspect)) : 1400;
-      }
+      const render::Frame frame = render::cavity_frame(mask, render::picture_side(mask), picture_up(config));
       write_bytes_atomically(dir / name, analysis::encode_png(renderer->particles(scene, frame)));
     }
     if (!options.quiet) std::fprintf(out, "  pictures at t = %.3f s  %s\n", time, dir.c_str());

@@ -99,12 +99,27 @@ struct RunAnalyzer::State {
   std::vector<std::uint8_t> last_wet;
   AirRegions last_air;
   std::vector<int> last_ids;
-  Particles last_particles;
   double last_wet_fraction = 0;
   std::vector<std::pair<double, std::string>> pvd;
   int frame = 0;
   State(const CaseConfig& c, CavityMask m, PostOptions o) : config(c), options(std::move(o)), fill_time(m) {
     run.mask = std::move(m);
+  }
+  /// Hands the snapshot just analysed (frame - 1) to PostOptions::on_snapshot, if set.
+  void tell(double time, double wet_fraction, int picture, bool final, const std::vector<std::uint8_t>& wet,
+            const AirRegions& air, const std::vector<int>& ids) const {
+    if (!options.on_snapshot) return;
+    SnapshotView v;
+    v.index = frame - 1;
+    v.time = time;
+    v.wet_fraction = wet_fraction;
+    v.picture = picture;
+    v.final = final;
+    v.mask = &run.mask;
+    v.wet = &wet;
+    v.air = &air;
+    v.pore_ids = &ids;
+    options.on_snapshot(v);
   }
 };
 
@@ -225,20 +240,7 @@ void RunAnalyzer::add(double time, const Particles& particles) {
     // Skip levels passed by the same snapshot.
     while (s.next_level < s.picture_levels.size() && row.wet_fraction >= s.picture_levels[s.next_level]) ++s.next_level;
   }
-  if (s.options.on_snapshot) {
-    SnapshotView v;
-    v.index = s.frame - 1;  // counted above
-    v.time = time;
-    v.wet_fraction = row.wet_fraction;
-    v.picture = picture;
-    v.mask = &mask;
-    v.wet = &wet;
-    v.air = &air;
-    v.pore_ids = &ids;
-    v.particles = &particles;
-    s.options.on_snapshot(v);
-    s.last_particles = particles;
-  }
+  s.tell(time, row.wet_fraction, picture, false, wet, air, ids);
   s.last_wet_fraction = row.wet_fraction;
   s.last_wet = std::move(wet);
   s.last_air = std::move(air);
@@ -258,20 +260,7 @@ RunAnalysis RunAnalyzer::finish() {
                 printf_string("%.1f", 100 * r.final_fill()) + " %";
     p.png = encode_png(render_occupancy(mask, s.last_wet, s.last_air, s.last_ids));
     r.pictures.push_back(std::move(p));
-    if (s.options.on_snapshot) {
-      SnapshotView v;
-      v.index = s.frame - 1;
-      v.time = r.times.back();
-      v.wet_fraction = s.last_wet_fraction;
-      v.picture = int(r.pictures.size()) - 1;
-      v.final = true;
-      v.mask = &mask;
-      v.wet = &s.last_wet;
-      v.air = &s.last_air;
-      v.pore_ids = &s.last_ids;
-      v.particles = &s.last_particles;
-      s.options.on_snapshot(v);
-    }
+    s.tell(r.times.back(), s.last_wet_fraction, int(r.pictures.size()) - 1, true, s.last_wet, s.last_air, s.last_ids);
   }
   r.fill_time = s.fill_time.times();
   r.late = last_to_fill(mask, r.fill_time, r.late_fraction, &r.late_label);

@@ -33,7 +33,6 @@ struct SnapshotView {
   const std::vector<std::uint8_t>* wet = nullptr;  ///< per cell
   const AirRegions* air = nullptr;
   const std::vector<int>* pore_ids = nullptr;      ///< per region of `air`: tracked pore id, -1 none
-  const Particles* particles = nullptr;
 };
 
 struct PostOptions {

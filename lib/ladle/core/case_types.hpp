@@ -6,6 +6,7 @@
 /// see the parser.
 #include <array>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -123,6 +124,19 @@ struct FluidBlock {
 /// A camera of ladle-post's rendered pictures ([post] views): the isometric view, or one looking
 /// along an axis of the run, with "up" against gravity and "front" facing the viewer.
 enum class PictureView { Isometric, Top, Bottom, Front, Back, Left, Right };
+
+/// The views' words: the picture files' names, and [post] views (which takes all but
+/// "isometric", always drawn).
+inline constexpr std::pair<std::string_view, PictureView> kPictureViewWords[] = {
+    {"isometric", PictureView::Isometric}, {"top", PictureView::Top},   {"bottom", PictureView::Bottom},
+    {"front", PictureView::Front},         {"back", PictureView::Back}, {"left", PictureView::Left},
+    {"right", PictureView::Right}};
+
+inline std::string picture_view_word(PictureView v) {
+  for (const auto& [word, view] : kPictureViewWords)
+    if (view == v) return std::string(word);
+  return "isometric";
+}
 
 enum class AirModelChoice {
   Bubbles,  ///< every closed dry region is a bubble of air with a uniform pressure (air/air_model.hpp)

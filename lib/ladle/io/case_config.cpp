@@ -351,17 +351,15 @@ void refuse_unknown_sections(const toml::table& root, const std::string& name) {
 namespace {
 /// [post] views: comma-separated camera words, each once.
 std::vector<PictureView> parse_picture_views(const std::string& text, const std::string& file) {
-  static constexpr std::pair<std::string_view, PictureView> kWords[] = {
-      {"top", PictureView::Top},   {"bottom", PictureView::Bottom}, {"front", PictureView::Front},
-      {"back", PictureView::Back}, {"left", PictureView::Left},     {"right", PictureView::Right}};
   std::vector<PictureView> views;
   std::stringstream in(text);
   for (std::string word; std::getline(in, word, ',');) {
     const auto b = word.find_first_not_of(" \t"), e = word.find_last_not_of(" \t");
     if (b == std::string::npos) continue;
     word = word.substr(b, e - b + 1);
-    const auto* it = std::find_if(std::begin(kWords), std::end(kWords), [&](const auto& w) { return w.first == word; });
-    if (it == std::end(kWords))
+    const auto* it = std::find_if(std::begin(kPictureViewWords), std::end(kPictureViewWords),
+                                  [&](const auto& w) { return w.first == word; });
+    if (it == std::end(kPictureViewWords) || it->second == PictureView::Isometric)  // always drawn
       throw InputError(file, "post.views", "'" + word + "' is not a view (top, bottom, front, back, left, right)");
     if (std::find(views.begin(), views.end(), it->second) != views.end())
       throw InputError(file, "post.views", "names '" + word + "' twice");

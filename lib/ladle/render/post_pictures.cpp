@@ -24,19 +24,6 @@ namespace {
 using analysis::Picture;
 using analysis::Raster;
 
-const char* view_word(PictureView v) {
-  switch (v) {
-    case PictureView::Isometric: return "isometric";
-    case PictureView::Top: return "top";
-    case PictureView::Bottom: return "bottom";
-    case PictureView::Front: return "front";
-    case PictureView::Back: return "back";
-    case PictureView::Left: return "left";
-    case PictureView::Right: return "right";
-  }
-  return "isometric";
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -77,7 +64,7 @@ struct PostPictures::State {
   std::vector<analysis::SolverBubble> bubbles;
   PicturePlan plan;
   std::optional<Renderer> renderer;  ///< made and used by the drawing thread alone (its GL context)
-  std::optional<Picture> fill_time_png;
+  std::optional<std::vector<std::uint8_t>> fill_time_png;
   std::optional<WebpAnimation> animation;
   std::vector<std::vector<std::uint8_t>> frame_png;
   std::vector<std::pair<int, std::vector<std::uint8_t>>> moment_png;  ///< report picture index, PNG
@@ -144,23 +131,7 @@ struct PostPictures::State {
   void draw(Job& job);
   void draw_fill_time(const Job& job);
 
-  /// A frame of the given longest side in the cavity's shape (2D), or of the plan's shape (3D).
-  Frame frame(int side, PictureView view = PictureView::Isometric) const {
-    Frame f;
-    f.up = plan.up;
-    f.view = view;
-    if (mask.dimension == 3) {
-      f.width = side;
-      f.height = side * plan.height / plan.width;
-    } else {
-      const double aspect = double(mask.cells[0]) / mask.cells[1];
-      f.width = aspect >= 1 ? side : std::max(200, int(side * aspect));
-      f.height = aspect >= 1 ? std::max(200, int(side / aspect)) : side;
-    }
-    f.width += f.width % 2;  // even sizes: the animation's chroma planes
-    f.height += f.height % 2;
-    return f;
-  }
+  Frame frame(int side, PictureView view = PictureView::Isometric) const { return cavity_frame(mask, side, plan.up, view); }
 
   Moment moment(const analysis::SnapshotView& v) const {
     Moment m;
@@ -209,8 +180,10 @@ struct PostPictures::State {
     f.has_focus = true;
     f.focus_min = lo - margin;
     f.focus_max = hi + margin;
-    if (mask.dimension == 2) f.focus_min.z() = f.focus_max.z() = 0;
-    if (mask.dimension == 2) f.width = 420, f.height = 420;
+    if (mask.dimension == 2) {  // a square around the pore, whatever the cavity's shape
+      f.focus_min.z() = f.focus_max.z() = 0;
+      f.width = f.height = 420;
+    }
     FillScene s = m.scene;
     s.labels = {m.scene.labels[k]};  // its own label only: neighbours' labels would overlap it
     s.title = "P" + std::to_string(s.pore_ids[k]) + printf_string(" at t = %.3f s", m.time);
@@ -265,20 +238,23 @@ void PostPictures::State::draw(Job& job) {
         if (!now.count(s.previous->scene.pore_ids[k])) s.closeup(*s.previous, k);
     }
   }
-  const Frame big = s.frame(s.mask.dimension == 3 ? s.plan.width : 1400);
-  if (job.picture >= 0) s.moment_png.emplace_back(job.picture, analysis::encode_png(s.renderer->fill(m.scene, big)));
+  // The report's picture and the --pictures one of a snapshot are the same picture: drawn once.
   const auto& timed = s.plan.timed_snapshots;
-  if (!job.final && std::find(timed.begin(), timed.end(), job.index) != timed.end())
-    s.timed.emplace_back(printf_string("fill_t%.3f.png", m.time), analysis::encode_png(s.renderer->fill(m.scene, big)));
+  const bool is_timed = !job.final && std::find(timed.begin(), timed.end(), job.index) != timed.end();
+  if (job.picture >= 0 || is_timed) {
+    std::vector<std::uint8_t> png = analysis::encode_png(s.renderer->fill(m.scene, s.frame(picture_side(s.mask))));
+    if (is_timed) s.timed.emplace_back(printf_string("fill_t%.3f.png", m.time), png);
+    if (job.picture >= 0) s.moment_png.emplace_back(job.picture, std::move(png));
+  }
   if (job.final) {
     for (size_t k = 0; k < m.scene.pore_ids.size(); ++k) s.closeup(m, k);
     if (s.mask.dimension == 3)
       for (PictureView view : s.plan.views) {
         Picture p;
-        p.id = std::string("img-view-") + view_word(view);
+        p.id = "img-view-" + picture_view_word(view);
         p.time = m.time;
-        p.caption = m.scene.title + ", " + view_word(view) + " view";
-        p.png = analysis::encode_png(s.renderer->fill(m.scene, s.frame(s.plan.width, view)));
+        p.caption = m.scene.title + ", " + picture_view_word(view) + " view";
+        p.png = analysis::encode_png(s.renderer->fill(m.scene, s.frame(picture_side(s.mask), view)));
         s.views.push_back(std::move(p));
       }
   }
@@ -288,14 +264,13 @@ void PostPictures::State::draw(Job& job) {
 /// The fill time, with the last-to-fill regions and the trapped pores marked, and in the views.
 void PostPictures::State::draw_fill_time(const Job& job) {
   const std::string title = "fill time (first time wet)";
-  const int side = mask.dimension == 3 ? plan.width : 1400;
-  fill_time_png.emplace();
-  fill_time_png->png = analysis::encode_png(renderer->fill_time(job.fill_time, job.marks, title, frame(side)));
+  const int side = picture_side(mask);
+  fill_time_png = analysis::encode_png(renderer->fill_time(job.fill_time, job.marks, title, frame(side)));
   if (mask.dimension == 3)
     for (PictureView view : plan.views) {
       Picture p;
-      p.id = std::string("img-view-") + view_word(view) + "-fill-time";
-      p.caption = std::string("Fill time, ") + view_word(view) + " view";
+      p.id = "img-view-" + picture_view_word(view) + "-fill-time";
+      p.caption = "Fill time, " + picture_view_word(view) + " view";
       p.png = analysis::encode_png(renderer->fill_time(job.fill_time, job.marks, title, frame(side, view)));
       views.push_back(std::move(p));
     }
@@ -331,7 +306,7 @@ void PostPictures::finish(analysis::RunAnalysis& run, const std::filesystem::pat
     write_bytes_atomically(dir / ("fill_" + std::to_string(index + 1) + ".png"), p.png);
   }
   if (s.fill_time_png) {
-    run.fill_time_picture.png = std::move(s.fill_time_png->png);
+    run.fill_time_picture.png = std::move(*s.fill_time_png);
     write_bytes_atomically(dir / "fill_time.png", run.fill_time_picture.png);
   }
   for (const Picture& p : s.views) write_bytes_atomically(dir / (p.id.substr(4) + ".png"), p.png);

@@ -22,7 +22,6 @@ namespace ladle::render {
 struct PicturePlan {
   std::vector<PictureView> views;  ///< besides the isometric one (3D)
   Vec3 up = Vec3::UnitZ();         ///< against gravity
-  int width = 1280, height = 960;  ///< a 3D picture; 2D pictures take the cavity's shape within it
   int frame_side = 560;            ///< an animation frame's longest side
   int frame_ms = 120;              ///< each snapshot's time in the animation
   bool animation = true;

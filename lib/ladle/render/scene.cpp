@@ -109,7 +109,26 @@ vtkSmartPointer<vtkImageData> float_image(const CavityMask& m, const CellBox& b,
   return img;
 }
 
-/// The 0.5 iso-surface of a 0/1 field, smoothed (so that the dx/2 cells do not show as steps).
+/// A surface with its normals, first smoothed by a windowed sinc (so that the dx/2 cells do
+/// not show as steps) where `smooth`.
+vtkSmartPointer<vtkPolyData> finished_surface(vtkPolyData* surface, bool smooth, bool split_edges) {
+  vtkNew<vtkWindowedSincPolyDataFilter> sinc;
+  vtkNew<vtkPolyDataNormals> normals;
+  if (smooth) {
+    sinc->SetInputData(surface);
+    sinc->SetNumberOfIterations(12);
+    sinc->SetPassBand(0.1);
+    sinc->NormalizeCoordinatesOn();
+    normals->SetInputConnection(sinc->GetOutputPort());
+  } else {
+    normals->SetInputData(surface);
+  }
+  normals->SetSplitting(split_edges);
+  normals->Update();
+  return normals->GetOutput();
+}
+
+/// The 0.5 iso-surface of a 0/1 field, blurred by `blur_cells` first and smoothed after.
 vtkSmartPointer<vtkPolyData> smooth_iso_surface(vtkImageData* field, double blur_cells, bool smooth_surface = true) {
   vtkSmartPointer<vtkImageData> input = field;
   vtkNew<vtkImageGaussianSmooth> blur;
@@ -127,23 +146,20 @@ vtkSmartPointer<vtkPolyData> smooth_iso_surface(vtkImageData* field, double blur
   iso->ComputeNormalsOff();
   iso->Update();
   if (iso->GetOutput()->GetNumberOfPoints() == 0) return iso->GetOutput();  // no metal yet
-  if (!smooth_surface) {
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(iso->GetOutputPort());
-    normals->SplittingOff();
-    normals->Update();
-    return normals->GetOutput();
-  }
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(iso->GetOutputPort());
-  smooth->SetNumberOfIterations(12);
-  smooth->SetPassBand(0.1);
-  smooth->NormalizeCoordinatesOn();
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(smooth->GetOutputPort());
-  normals->SplittingOff();
-  normals->Update();
-  return normals->GetOutput();
+  return finished_surface(iso->GetOutput(), smooth_surface, false);
+}
+
+/// A surface of one colour.
+vtkSmartPointer<vtkActor> plain_actor(vtkPolyData* surface, const double (&colour)[3], double opacity, double specular) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(surface);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->SetOpacity(opacity);
+  actor->GetProperty()->SetSpecular(specular);
+  return actor;
 }
 
 /// A pore's gauge pressure: violet (suction) - gold (atmospheric) - red (compressed), so that
@@ -224,9 +240,9 @@ void view_axes(const Frame& f, bool two_d, Vec3* eye, Vec3* screen_up) {
   front.normalize();
   const Vec3 right = up.cross(front);
   *screen_up = up;
-  *eye = (front + right + up).normalized();
+  *eye = (front + right + up).normalized();  // isometric
   switch (f.view) {
-    case PictureView::Isometric: *eye = (front + right + up).normalized(); break;
+    case PictureView::Isometric: break;  // as above
     case PictureView::Front: *eye = front; break;
     case PictureView::Back: *eye = -front; break;
     case PictureView::Right: *eye = right; break;
@@ -289,7 +305,6 @@ struct Renderer::Impl {
   /// One window per picture size: resizing a window re-creates its frame buffers, and the
   /// frames, close-ups and moments of a run alternate between three sizes.
   std::map<std::pair<int, int>, vtkSmartPointer<vtkRenderWindow>> windows;
-  vtkRenderWindow* window = nullptr;  ///< the current picture's
   vtkSmartPointer<vtkPolyData> mold_surface;  // 3D, built once
   Vec3 lo, hi;                                // the cavity's box, m
 
@@ -309,8 +324,7 @@ struct Renderer::Impl {
       w->SetAlphaBitPlanes(1);
       w->SetSize(f.width, f.height);
     }
-    window = w;
-    window->AddRenderer(r);
+    w->AddRenderer(r);
     return r;
   }
 
@@ -331,6 +345,7 @@ struct Renderer::Impl {
                                std::clamp(d[1] + 12, 2.0, f.height - 22.0), true));
     }
     if (!title.empty()) r->AddActor2D(text_actor(title, 20, 12, f.height - 34, false));
+    vtkRenderWindow* window = r->GetRenderWindow();  // begin()'s, of this size
     window->Render();
     Raster out = grab(window);
     window->RemoveRenderer(r);
@@ -359,17 +374,7 @@ struct Renderer::Impl {
 
   CellBox box_of(const Frame& f) const { return f.has_focus ? cells_of(mask, f.focus_min, f.focus_max) : whole_grid(mask); }
 
-  vtkSmartPointer<vtkActor> mold_actor(double opacity) const {
-    vtkNew<vtkPolyDataMapper> m;
-    m->SetInputData(mold_surface);
-    m->ScalarVisibilityOff();
-    auto a = vtkSmartPointer<vtkActor>::New();
-    a->SetMapper(m);
-    a->GetProperty()->SetColor(kMold[0], kMold[1], kMold[2]);
-    a->GetProperty()->SetOpacity(opacity);
-    a->GetProperty()->SetSpecular(0.1);
-    return a;
-  }
+  vtkSmartPointer<vtkActor> mold_actor(double opacity) const { return plain_actor(mold_surface, kMold, opacity, 0.1); }
 };
 
 Renderer::Renderer(const CavityMask& mask) : impl_(std::make_unique<Impl>()) {
@@ -391,15 +396,7 @@ namespace {
 /// The metal's surface, blue and half translucent so that the air inside it shows.
 vtkSmartPointer<vtkActor> metal_actor(const CavityMask& m, const CellBox& box, const FillScene& scene, bool fine) {
   auto metal = smooth_iso_surface(float_image(m, box, [&](Index c) { return double(scene.wet[size_t(c)]); }), 0.8, fine);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(metal);
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(kMetal[0], kMetal[1], kMetal[2]);
-  actor->GetProperty()->SetOpacity(0.55);
-  actor->GetProperty()->SetSpecular(0.3);
-  return actor;
+  return plain_actor(metal, kMetal, 0.55, 0.3);
 }
 
 /// Every pore's and every below-resolution pocket's surface in one pass of discrete flying
@@ -440,15 +437,8 @@ vtkSmartPointer<vtkActor> air_actor(const CavityMask& m, const CellBox& box, con
     rgb->SetTypedComponent(p, 2, c.b);
   }
   surf->GetPointData()->SetScalars(rgb);
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;  // the cells' steps, as for the metal
-  smooth->SetInputData(surf);
-  smooth->SetNumberOfIterations(12);
-  smooth->SetPassBand(0.1);
-  smooth->NormalizeCoordinatesOn();
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(smooth->GetOutputPort());
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->SetInputData(finished_surface(surf, true, true));
   mapper->SetColorModeToDirectScalars();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
@@ -586,6 +576,23 @@ Raster Renderer::particles(const ParticleScene& scene, const Frame& frame) {
   r->AddActor(pa);
   r->AddActor2D(colour_bar(lut, scene.value_name, frame.width));
   return s.finish(r, frame, {}, scene.title);
+}
+
+Frame cavity_frame(const CavityMask& mask, int side, const Vec3& up, PictureView view) {
+  Frame f;
+  f.up = up;
+  f.view = view;
+  if (mask.dimension == 3) {
+    f.width = side;
+    f.height = side * 3 / 4;
+  } else {
+    const double aspect = double(mask.cells[0]) / mask.cells[1];
+    f.width = aspect >= 1 ? side : std::max(200, int(side * aspect));
+    f.height = aspect >= 1 ? std::max(200, int(side / aspect)) : side;
+  }
+  f.width += f.width % 2;
+  f.height += f.height % 2;
+  return f;
 }
 
 double differing_share(const Raster& a, const Raster& b, int threshold) {

@@ -32,6 +32,14 @@ struct Frame {
   Vec3 focus_min = Vec3::Zero(), focus_max = Vec3::Zero();
 };
 
+/// The longest side of a full-size picture: 1280 (3D, 1280 x 960) or 1400 pixels (2D).
+inline int picture_side(const CavityMask& mask) { return mask.dimension == 3 ? 1280 : 1400; }
+
+/// A frame for pictures of `mask`: 3D `side` x 3/4 `side`; 2D the cavity's shape with `side`
+/// pixels on its longest side (at least 200 on the other). Sizes are even (the animation's
+/// chroma planes).
+Frame cavity_frame(const CavityMask& mask, int side, const Vec3& up, PictureView view = PictureView::Isometric);
+
 /// A text drawn at a point of the run (a pore's or a region's centroid).
 struct Label {
   Vec3 at = Vec3::Zero();
