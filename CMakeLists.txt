@@ -15,6 +15,7 @@ option(LADLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(LADLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LADLE_BUILD_TOOLS "Build ladle-mesh, ladle-solve and ladle-post" ON)
 option(LADLE_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
+option(LADLE_MPI "Build ladle-solve for MPI ranks (Debian's OpenMPI and Zoltan; lib/ladle/parallel)" OFF)
 
 # Every dependency comes from Debian's packages; nothing is downloaded at configure time.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +38,18 @@ pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # the tests 
 set(LADLE_RENDER_LIBRARIES ${LADLE_RENDER_VTK_MODULES} X11::X11 PkgConfig::WEBP)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
+if(LADLE_MPI)
+  # OpenMPI (libopenmpi-dev) and Zoltan's recursive coordinate bisection (libtrilinos-zoltan-dev,
+  # headers in include/trilinos). Zoltan's CMake package names Scotch libraries Debian splits
+  # into other packages, so the library is found directly.
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos REQUIRED)
+  find_library(ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan REQUIRED)
+  add_library(Zoltan::zoltan UNKNOWN IMPORTED)
+  set_target_properties(Zoltan::zoltan PROPERTIES IMPORTED_LOCATION "${ZOLTAN_LIBRARY}"
+                        INTERFACE_INCLUDE_DIRECTORIES "${ZOLTAN_INCLUDE_DIR}")
+  find_program(LADLE_MPIEXEC NAMES mpirun mpiexec REQUIRED)
+endif()
 
 # One INTERFACE target carries the language level and the warning policy.
 add_library(ladle_options INTERFACE)

@@ -53,6 +53,12 @@ function(ladle_module name)
 endfunction()
 
 set(ladle_modules core io kernels neighbors particles physics voids air boundary inlet domain integrate analysis render geometry)
+if(LADLE_MPI)
+  list(APPEND ladle_modules parallel)
+else()
+  # Not built, but its layering is still checked.
+  set_property(GLOBAL APPEND PROPERTY LADLE_MODULE_DEPS "parallel: core io domain integrate")
+endif()
 foreach(module IN LISTS ladle_modules)
   add_subdirectory(ladle/${module})
 endforeach()

@@ -19,3 +19,19 @@ add_test(NAME layering
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${CMAKE_SOURCE_DIR}/lib
                  ${CMAKE_BINARY_DIR}/ladle_module_deps.txt)
 set_tests_properties(layering PROPERTIES LABELS layering TIMEOUT 60)
+# mpi_agreement (-DLADLE_MPI=ON): 1, 2 and 4 ranks agree with the plain run; failures reach every rank.
+if(LADLE_MPI AND TARGET ladle-mesh AND TARGET ladle-solve)
+  add_executable(snapshot_diff snapshot_diff.cpp)
+  target_link_libraries(snapshot_diff PRIVATE ladle_io)
+  add_test(NAME mpi_agreement
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.py $<TARGET_FILE:ladle-mesh>
+                   $<TARGET_FILE:ladle-solve> $<TARGET_FILE:snapshot_diff> ${LADLE_MPIEXEC} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(mpi_agreement PROPERTIES LABELS "tools;mpi" TIMEOUT 900)
+endif()
+# resume_after_kill_2_ranks: the same on 2 MPI ranks, each writing its part of the checkpoint.
+if(LADLE_MPI AND TARGET ladle-mesh AND TARGET ladle-solve)
+  add_test(NAME resume_after_kill_2_ranks
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.py $<TARGET_FILE:ladle-mesh>
+                   $<TARGET_FILE:ladle-solve> ${CMAKE_SOURCE_DIR} --ranks 2 ${LADLE_MPIEXEC})
+  set_tests_properties(resume_after_kill_2_ranks PROPERTIES LABELS "tools;mpi" TIMEOUT 600)
+endif()

@@ -49,8 +49,9 @@ def main():
                 if parts[0] == "ladle" and len(parts) > 2 and parts[1] not in allowed:
                     problems.append(f"{place}: includes {target}, but {module} may use only "
                                     f"{', '.join(sorted(allowed))} (DEPS in lib/ladle/{module}/CMakeLists.txt)")
-                if name.endswith(".hpp") and re.match(r"(CGAL/|assimp/|vtk)", target):
-                    problems.append(f"{place}: a header names {target} (CGAL, assimp and VTK stay in .cpp files)")
+                if name.endswith(".hpp") and re.match(r"(CGAL/|assimp/|vtk|mpi\.h|zoltan)", target):
+                    problems.append(f"{place}: a header names {target} (CGAL, assimp, VTK, MPI and Zoltan stay in "
+                                    ".cpp files)")
     for p in problems:
         print(p)
     print(f"check_layering: {len(deps)} modules, {len(problems)} problems")

@@ -3,7 +3,7 @@
 """A fill killed with SIGKILL at a random moment and resumed writes the same files, bit for bit,
 as one never stopped (issue 7).
 
-  check_resume.py LADLE_MESH LADLE_SOLVE SOURCE_DIR [SEED]
+  check_resume.py LADLE_MESH LADLE_SOLVE SOURCE_DIR [SEED] [--ranks N MPIEXEC]
 
 The case is the seed high-speed fill at dx = 2 mm to 0.1 s (inlet active throughout) with a
 checkpoint every 0.01 s of simulated time. A reference run goes to the end; a second run is
@@ -13,12 +13,17 @@ end. Compared: every particles_*.vtp, particles.pvd, log.csv,
 leaks.csv and bubbles.csv (the run traps air beside the jet by 0.06 s), and the air let out
 through an orifice vent (a 1 mm opening in the left wall, where the left pore closes) in
 run_summary.json. The seed is printed so that a failure can be repeated.
+
+With --ranks N (an MPI build) every run is `MPIEXEC -n N ladle-solve`, the kill goes to the
+whole process group (mpirun and its ranks), the ranks balance by particle count (the same
+decompositions on every run), and the checkpoint cut short is one rank's part.
 """
 import filecmp
 import glob
 import json
 import os
 import random
+import re
 import shutil
 import signal
 import subprocess
@@ -27,7 +32,7 @@ import tempfile
 import time
 
 
-def make_case(source_dir, work, name):
+def make_case(source_dir, work, name, ranks=0):
     src = os.path.join(source_dir, "data", "cases", "seed-high-speed.toml")
     out = []
     for line in open(src):
@@ -42,6 +47,8 @@ def make_case(source_dir, work, name):
         out.append(line)
     out.append("\n[[vent]]\nname = \"left orifice\"\nmin = [-52, 10, -1]\nmax = [-49, 40, 11]\narea = \"1 mm\"\n")
     out.append("\n[checkpoint]\nwall_interval = 0\ntime_interval = 0.01\n")
+    if ranks:
+        out.append('\n[parallel]\nbalance = "particle_count"\nrebalance_interval = 50\n')
     path = os.path.join(work, name + ".toml")
     open(path, "w").writelines(out)
     return path
@@ -52,7 +59,7 @@ def checkpoints(run_dir):
 
 
 def checkpoint_step(path):
-    return int(os.path.basename(path)[len("checkpoint_"):-len(".state")])
+    return int(re.match(r"checkpoint_(\d+)", os.path.basename(path)).group(1))
 
 
 def first_bubble_step(ref_dir):
@@ -71,45 +78,53 @@ def killed_run(cmd, run_dir, rng, env, min_step):
     later, kills it with SIGKILL after a random delay. Returns True if it was killed, False if it
     finished first."""
     before = set(checkpoints(run_dir))
-    p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     while p.poll() is None and not [c for c in set(checkpoints(run_dir)) - before if checkpoint_step(c) >= min_step]:
         time.sleep(0.005)
     time.sleep(rng.uniform(0.0, 0.4))
     if p.poll() is not None:
         return False
-    p.send_signal(signal.SIGKILL)
+    os.killpg(p.pid, signal.SIGKILL)  # mpirun and its ranks too
     p.wait()
     return True
 
 
 def main():
-    mesh, solve, source_dir = sys.argv[1:4]
-    seed = int(sys.argv[4]) if len(sys.argv) > 4 else random.randrange(1 << 30)
-    print(f"check_resume: seed {seed}")
+    args = sys.argv[1:]
+    ranks, launcher = 0, []
+    if "--ranks" in args:
+        at = args.index("--ranks")
+        ranks = int(args[at + 1])
+        launcher = [args[at + 2], "--oversubscribe", "-n", str(ranks)]
+        del args[at:at + 3]
+    mesh, solve, source_dir = args[:3]
+    seed = int(args[3]) if len(args) > 3 else random.randrange(1 << 30)
+    print(f"check_resume: seed {seed}" + (f", {ranks} MPI ranks" if ranks else ""))
     rng = random.Random(seed)
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    solve_cmd = launcher + [solve]
     work = tempfile.mkdtemp(prefix="ladle_resume_")
     try:
-        ref_case = make_case(source_dir, work, "reference")
+        ref_case = make_case(source_dir, work, "reference", ranks)
         subprocess.run([mesh, ref_case], env=env, check=True, stdout=subprocess.DEVNULL)
-        subprocess.run([solve, ref_case, "--quiet"], env=env, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(solve_cmd + [ref_case, "--quiet"], env=env, check=True, stdout=subprocess.DEVNULL)
         # The kills come after a checkpoint that holds a bubble, so that its state is resumed.
         ref_dir = os.path.join(work, "reference", "run")
         min_step = first_bubble_step(ref_dir)
         if min_step is None:
             print("check_resume: the reference run has no bubble: the air's state goes untested")
             return 1
-        case = make_case(source_dir, work, "killed")
+        case = make_case(source_dir, work, "killed", ranks)
         shutil.copytree(os.path.join(work, "reference", "mesh"), os.path.join(work, "killed", "mesh"))
         run_dir = os.path.join(work, "killed", "run")
         os.makedirs(run_dir)
         kills = 0
-        cmd = [solve, case, "--quiet"]
+        cmd = solve_cmd + [case, "--quiet"]
         for attempt in range(2):
             if killed_run(cmd, run_dir, rng, env, min_step):
                 kills += 1
                 print(f"check_resume: killed (SIGKILL) with {[os.path.basename(c) for c in checkpoints(run_dir)]}")
-            cmd = [solve, case, "--quiet", "--resume"]
+            cmd = solve_cmd + [case, "--quiet", "--resume"]
             if kills == 0:
                 break  # finished before a kill: nothing to resume
         if kills == 0:
@@ -118,7 +133,7 @@ def main():
         # A checkpoint cut short (a kill or a full disk while writing it) must be detected and
         # the older one used.
         present = checkpoints(run_dir)
-        truncated = len(present) == 2
+        truncated = len(present) == 2 * max(ranks, 1)
         if truncated:
             os.truncate(present[-1], os.path.getsize(present[-1]) // 2)
         # [post] keys are ladle-post's: changing them must not refuse the checkpoints.
@@ -128,7 +143,7 @@ def main():
         text = text.replace("[post]\n", "[post]\n" + post_keys) if "[post]\n" in text else text + "\n[post]\n" + post_keys
         with open(case, "w") as f:
             f.write(text)
-        p = subprocess.run([solve, case, "--resume"], env=env, capture_output=True, text=True)
+        p = subprocess.run(solve_cmd + [case, "--resume"], env=env, capture_output=True, text=True)
         if p.returncode != 0:
             print("check_resume: the resumed run failed:", p.stderr)
             return 1

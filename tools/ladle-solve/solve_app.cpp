@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -46,30 +47,43 @@ double read_cavity_volume(const std::filesystem::path& report_path) {
 constexpr const char* kCheckpointPrefix = "checkpoint_";
 constexpr const char* kCheckpointSuffix = ".state";
 
-std::string checkpoint_name(long long step) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%s%012lld%s", kCheckpointPrefix, step, kCheckpointSuffix);
-  return buf;
+/// A checkpoint's name ends in ".state" on one rank, ".rank<r>-of-<n>.state" on several.
+std::string checkpoint_suffix(const RankExchange& ranks) {
+  if (ranks.ranks() == 1) return kCheckpointSuffix;
+  return ".rank" + std::to_string(ranks.rank()) + "-of-" + std::to_string(ranks.ranks()) + kCheckpointSuffix;
 }
 
-/// The run folder's checkpoints, newest (highest step) first.
-std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& run_dir) {
+std::string checkpoint_name(long long step, const RankExchange& ranks) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%012lld", kCheckpointPrefix, step);
+  return buf + checkpoint_suffix(ranks);
+}
+
+/// This rank's checkpoints in the run folder, newest (highest step) first.
+std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& run_dir, const RankExchange& ranks) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
-  const std::string suffix(kCheckpointSuffix);
+  const std::string prefix(kCheckpointPrefix), suffix = checkpoint_suffix(ranks);
   for (const auto& e : std::filesystem::directory_iterator(run_dir, ec)) {
     const std::string n = e.path().filename().string();
-    if (n.rfind(kCheckpointPrefix, 0) == 0 && n.size() > suffix.size() &&
-        n.compare(n.size() - suffix.size(), std::string::npos, suffix) == 0)
-      found.push_back(e.path());
+    if (n.size() <= prefix.size() + suffix.size() || n.rfind(prefix, 0) != 0 ||
+        n.compare(n.size() - suffix.size(), std::string::npos, suffix) != 0)
+      continue;
+    const std::string step = n.substr(prefix.size(), n.size() - prefix.size() - suffix.size());
+    if (std::all_of(step.begin(), step.end(), [](char c) { return c >= '0' && c <= '9'; })) found.push_back(e.path());
   }
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.filename() > b.filename(); });
   return found;
 }
 
+long long checkpoint_step(const std::filesystem::path& path) {
+  return std::stoll(path.filename().string().substr(std::string(kCheckpointPrefix).size(), 12));
+}
+
 /// What a checkpoint must agree on with the case that resumes it: every setting except the
 /// end time, the stop fill fraction, the instability guard's limits (a run stopped by the guard
-/// can go on with a wider one), the thread count, the checkpoint intervals and where the files lie.
+/// can go on with a wider one), the thread count, [parallel], the checkpoint intervals and where
+/// the files lie.
 std::uint64_t case_fingerprint(CaseConfig c) {
   c.end_time = c.start_time + 1.0;
   c.stop_fill_fraction = 1.0;
@@ -86,6 +100,10 @@ std::uint64_t case_fingerprint(CaseConfig c) {
   c.critical_gate_velocity = CaseConfig{}.critical_gate_velocity;
   std::string text = resolved_case_toml(c);
   if (const auto at = text.find("\nviews = "); at != std::string::npos) text.erase(at + 1, text.find('\n', at + 1) - at);
+  // [parallel] steers only how ranks share the work, like `threads` (and checkpoints written
+  // before it existed still resume): left out of the text.
+  if (const auto at = text.find("\n[parallel]\n"); at != std::string::npos)
+    text.erase(at + 1, text.find("\n[", at + 1) - at);
   return fnv1a64(text.data(), text.size());
 }
 
@@ -149,10 +167,21 @@ class SolveRun {
   nlohmann::json summary(const RunResult& r) const;
 
   static constexpr double kEps = 1e-12;
+  /// Every rank's view of the run: global sums (one rank: the values themselves).
+  const RankExchange& ranks() const { return sim_->ranks(); }
+  bool root() const { return sim_->ranks().rank() == 0; }
+  /// The fluid particles of every rank, and their volume.
+  double fluid_count() const { return ranks().sum(double(sim_->fluid().size())); }
+  PointCloud snapshot() const;
+  bool try_checkpoint(const std::filesystem::path& path);
+
   CaseConfig config_;  ///< as read, with the sound speed resolved
   bool sound_speed_auto_ = false;
   ExpectedSpeed expected_speed_;
   const RunOptions& options_;
+  bool quiet_ = false;  ///< options' quiet, or a rank other than 0
+  std::unique_ptr<RankExchange> rank_exchange_;  ///< MPI runs on several ranks; null on one
+  double global_fluid_ = 0;  ///< fluid particles on all ranks at the last log line (progress bar)
   const std::filesystem::path run_dir_;
   std::optional<ImageGrid> cavity_;
   double cavity_volume_ = 0.0;
@@ -169,6 +198,7 @@ class SolveRun {
 SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
     : config_(config),
       options_(options),
+      quiet_(options.quiet),
       run_dir_(config.run_dir()) {
   const auto mesh_dir = config.mesh_dir();
   const auto mesh_file = mesh_dir / "particles.vtp";
@@ -181,13 +211,26 @@ SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
   if (std::filesystem::exists(mesh_dir / "cavity.vti")) cavity_ = read_vti(mesh_dir / "cavity.vti");
   cavity_volume_ = read_cavity_volume(mesh_dir / "mesh_report.json");
   ensure_writable_directory(run_dir_, config.case_file.string());
+  if (options.make_ranks) rank_exchange_ = options.make_ranks(settings);
+  if (rank_exchange_ && rank_exchange_->ranks() == 1) rank_exchange_.reset();  // the serial run, unchanged
+  if (rank_exchange_) {
+    if (rank_exchange_->rank() != 0) quiet_ = true;
+    if (settings.needs_strain())
+      throw InputError(config.case_file.string(), "[fluid] viscosity_model",
+                       "the strain-rate viscosity does not run on several MPI ranks yet (its strain would need a second "
+                       "halo exchange); use \"artificial\" or one rank");
+    if (settings.periodic_axis >= 0)
+      throw InputError(config.case_file.string(), "[solver] periodic",
+                       "periodic runs (the validation channels) run on one rank only");
+  }
   if (config.threads > 0) omp_set_num_threads(config.threads);
+  else if (rank_exchange_) omp_set_num_threads(std::max(1, omp_get_num_procs() / rank_exchange_->ranks()));
   settings.set_period_from_mesh(mesh, mesh_file.string());
   sound_speed_auto_ = settings.sound_speed == kAutoValue;
   expected_speed_ = settings.resolve_sound_speed(mesh, mesh_file.string());
   config_.sound_speed = settings.sound_speed;
   sim_ = std::make_unique<Simulation>(settings, mesh, cavity_ ? &*cavity_ : nullptr,
-                                      options.resume ? StartFrom::Checkpoint : StartFrom::Mesh);
+                                      options.resume ? StartFrom::Checkpoint : StartFrom::Mesh, rank_exchange_.get());
   // The guard and the air model keep what they need of the image; the rest of the run reads
   // only its place and size. Its fields are 16 bytes a cell at dx/2: in 3D more than the solver.
   if (cavity_) cavity_->fields.clear();
@@ -199,10 +242,10 @@ SolveRun::SolveRun(const CaseConfig& config, const RunOptions& options)
 void SolveRun::warn_sound_speed() const {
   const ExpectedSpeed& top = expected_speed_;
   if (sound_speed_auto_) {
-    if (!options_.quiet)
+    if (!quiet_)
       std::fprintf(stderr, "ladle-solve: sound speed auto: %.4g m/s, ten times the expected top speed %.3g m/s (%s)\n",
                    config_.sound_speed, top.speed, top.source.c_str());
-  } else if (config_.sound_speed < kSoundSpeedFactor * top.speed) {
+  } else if (root() && config_.sound_speed < kSoundSpeedFactor * top.speed) {
     std::fprintf(stderr,
                  "ladle-solve: warning: %s: [fluid] sound_speed %.4g m/s is below ten times the expected top speed "
                  "%.3g m/s (%s): density errors may pass 1 %% and impacts may trip the guard; \"auto\" would choose "
@@ -214,7 +257,7 @@ void SolveRun::warn_sound_speed() const {
 // The relaxation of the initial blocks costs start-up time: say how much (integrate/relaxed_start.hpp).
 void SolveRun::report_relaxed_start() const {
   const RelaxedStart& r = sim_->relaxed_start();
-  if (options_.quiet || r.particles == 0 || options_.resume) return;
+  if (quiet_ || r.particles == 0 || options_.resume) return;
   std::fprintf(stderr,
                "ladle-solve: initial packing relaxed: %zu fluid particles in %d sweeps, %.2f s (max |grad C| h %.2g "
                "to %.2g, mean move %.2f dx)\n",
@@ -223,7 +266,7 @@ void SolveRun::report_relaxed_start() const {
 
 // A [[vent]] box that misses the cavity grid vents nothing: the air it was meant for is trapped.
 void SolveRun::warn_vents_outside_mold() const {
-  if (!cavity_ || options_.quiet) return;
+  if (!cavity_ || quiet_) return;
   const int d = config_.dimension;
   const auto boxes = config_.run_vent_boxes();
   for (size_t v = 0; v < boxes.size(); ++v) {
@@ -248,38 +291,59 @@ void SolveRun::remove_stale_temporaries() const {
   for (const auto& p : stale) std::filesystem::remove(p, ec);
 }
 
-// The newest checkpoint that reads back whole and belongs to this case and mesh.
+// Reads one checkpoint of this rank; false (and a warning) when it is unusable.
+bool SolveRun::try_checkpoint(const std::filesystem::path& path) {
+  try {
+    if (!std::filesystem::exists(path)) throw StateFileError("missing");
+    StateReader in = read_state_file(path);
+    if (in.get<std::uint64_t>() != fingerprint_)
+      throw StateFileError(
+          "written for other case settings (only end_time, stop_fill_fraction, max_density_deviation, "
+          "min_time_step, threads and [checkpoint] may change)");
+    sim_->read_state(in);
+    state_.read(in);
+    if (!in.at_end()) throw StateFileError("unexpected bytes after the state");
+    return true;
+  } catch (const StateFileError& e) {
+    std::fprintf(stderr, "ladle-solve: warning: checkpoint %s is unusable (%s)\n", path.filename().c_str(), e.what());
+    return false;
+  }
+}
+
+// The newest checkpoint that reads back whole on every rank and belongs to this case and mesh.
+// With several ranks they agree on the step: the newest each has, the oldest of those first
+// tried, and an older one while any rank cannot read its part.
 void SolveRun::resume_from_checkpoint() {
-  const auto existing = list_checkpoints(run_dir_);
-  if (existing.empty()) throw InputError(run_dir_.string(), "--resume", "no checkpoint to resume from (none written yet)");
-  std::string first_problem;
-  for (const auto& path : existing) {
-    try {
-      StateReader in = read_state_file(path);
-      if (in.get<std::uint64_t>() != fingerprint_)
-        throw StateFileError(
-            "written for other case settings (only end_time, stop_fill_fraction, max_density_deviation, "
-            "min_time_step, threads and [checkpoint] may change)");
-      sim_->read_state(in);
-      state_.read(in);
-      if (!in.at_end()) throw StateFileError("unexpected bytes after the state");
-      if (!options_.quiet)
+  const auto existing = list_checkpoints(run_dir_, ranks());
+  const std::string none = "no checkpoint to resume from";
+  if (ranks().max(existing.empty() ? 1.0 : 0.0) > 0) {
+    const std::string others = ranks().ranks() > 1 ? " by " + std::to_string(ranks().ranks()) + " ranks" : "";
+    throw InputError(run_dir_.string(), "--resume", none + " (none written" + others + " yet)");
+  }
+  long long below = std::numeric_limits<long long>::max();
+  for (;;) {
+    long long mine = -1;
+    for (const auto& path : existing)
+      if (checkpoint_step(path) < below) {
+        mine = checkpoint_step(path);
+        break;
+      }
+    const long long step = (long long)ranks().min(double(mine));
+    if (step < 0) throw InputError(run_dir_.string(), "--resume", none + " (no usable checkpoint left)");
+    const auto path = run_dir_ / checkpoint_name(step, ranks());
+    if (ranks().min(try_checkpoint(path) ? 1.0 : 0.0) > 0) {
+      if (!quiet_)
         std::fprintf(stderr, "ladle-solve: resuming from %s (t = %.6g s, step %lld)\n", path.filename().c_str(),
                      sim_->time(), (long long)sim_->step_count());
       kept_.push_back(path);
       return;
-    } catch (const StateFileError& e) {
-      if (first_problem.empty()) first_problem = path.string() + ": " + e.what();
-      if (&path != &existing.back())
-        std::fprintf(stderr, "ladle-solve: warning: checkpoint %s is unusable (%s); trying the older one\n",
-                     path.filename().c_str(), e.what());
     }
+    below = step;
   }
-  throw InputError(first_problem + " (no usable checkpoint to resume from)");
 }
 
 void SolveRun::start_fresh() {
-  if (!list_checkpoints(run_dir_).empty() && !options_.quiet)
+  if (!list_checkpoints(run_dir_, ranks()).empty() && !quiet_)
     std::fprintf(stderr,
                  "ladle-solve: warning: %s holds checkpoints of an earlier run; starting over (--resume continues "
                  "it), this run's first checkpoint replaces them\n",
@@ -300,12 +364,12 @@ void SolveRun::write_checkpoint() {
   out.put(fingerprint_);
   sim_->write_state(out);
   state_.write(out);
-  const auto path = run_dir_ / checkpoint_name(sim_->step_count());
+  const auto path = run_dir_ / checkpoint_name(sim_->step_count(), ranks());
   write_state_file(path, out);
   if (kept_.empty() || kept_.back() != path) kept_.push_back(path);
   // Keep the newest two of this run; anything else (older ones, an earlier run's) goes.
   while (kept_.size() > 2) kept_.erase(kept_.begin());
-  for (const auto& old : list_checkpoints(run_dir_))
+  for (const auto& old : list_checkpoints(run_dir_, ranks()))
     if (std::find(kept_.begin(), kept_.end(), old) == kept_.end()) std::filesystem::remove(old);
 }
 
@@ -316,21 +380,54 @@ void SolveRun::log_line() {
     inj += g.injected_volume();
     sched += g.scheduled_volume;
   }
+  // Every rank writes the same line: the counts are summed over the ranks.
+  global_fluid_ = fluid_count();
+  const double leaked = ranks().sum(double(sim_->leaks().size()));
+  const double contacts = ranks().sum(double(sim_->wall_contacts()));
   char buf[400];
-  std::snprintf(buf, sizeof buf, "%.9g,%lld,%.6g,%s,%zu,%.9g,%.6g,%.6g,%zu,%.9g,%.9g,%lld\n", sim_->time(),
+  std::snprintf(buf, sizeof buf, "%.9g,%lld,%.6g,%s,%.0f,%.9g,%.6g,%.6g,%.0f,%.9g,%.9g,%.0f\n", sim_->time(),
                 (long long)sim_->step_count(), sim_->last_dt(), std::string(limit_name(sim_->last_limit())).c_str(),
-                sim_->fluid().size(), dg.kinetic_energy, dg.max_speed, dg.max_density_deviation, sim_->leaks().size(),
-                inj, sched, (long long)sim_->wall_contacts());
+                global_fluid_, dg.kinetic_energy, dg.max_speed, dg.max_density_deviation, leaked, inj, sched, contacts);
   log_ << buf;
 }
 
 void SolveRun::write_leaks() const {
+  std::vector<Leak> leaks = sim_->leaks();
+  if (ranks().ranks() > 1) {
+    // Every rank's, by time then id (a cloud of their places carries the rest).
+    PointCloud mine;
+    auto& time = mine.add_field("time", 1);
+    auto& id = mine.add_field("id", 1);
+    auto& vel = mine.add_field("velocity", 3);
+    for (const Leak& l : leaks) {
+      mine.points.push_back(l.position);
+      time.values.push_back(l.time);
+      id.values.push_back(double(l.id));
+      vel.values.insert(vel.values.end(), {l.velocity.x(), l.velocity.y(), l.velocity.z()});
+    }
+    const PointCloud all = ranks().gather_to_root(mine);
+    if (!root()) return;
+    leaks.clear();
+    for (size_t k = 0; k < all.points.size(); ++k) {
+      const auto& v = all.fields[2].values;
+      leaks.push_back(Leak{all.fields[0].values[k], std::int64_t(all.fields[1].values[k]), all.points[k],
+                           Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2])});
+    }
+    std::sort(leaks.begin(), leaks.end(),
+              [](const Leak& a, const Leak& b) { return a.time < b.time || (a.time == b.time && a.id < b.id); });
+  }
   std::ostringstream o;
   o << "# ladle_format_version " << kFormatVersion << "\ntime_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n";
-  for (const auto& l : sim_->leaks())
+  for (const auto& l : leaks)
     o << l.time << "," << l.id << "," << l.position.x() << "," << l.position.y() << "," << l.position.z() << ","
       << l.velocity.x() << "," << l.velocity.y() << "," << l.velocity.z() << "\n";
   write_text_atomically(run_dir_ / "leaks.csv", o.str());
+}
+
+// Every rank's fluid on rank 0 (others: an empty cloud).
+PointCloud SolveRun::snapshot() const {
+  if (ranks().ranks() == 1) return sim_->snapshot();
+  return ranks().gather_to_root(sim_->domain().snapshot(root()));
 }
 
 // What happened to the bubbles since the last snapshot (one row an event, as the bubble was
@@ -350,13 +447,15 @@ void SolveRun::add_bubble_rows() {
 
 void SolveRun::write_snapshot() {
   add_bubble_rows();
-  if (sim_->air()) write_text_atomically(run_dir_ / "bubbles.csv", state_.bubbles);
   std::string name = snapshot_name(state_.snapshot_index++);
-  write_vtp(run_dir_ / name, sim_->snapshot());
   state_.pvd.emplace_back(sim_->time(), name);
+  const PointCloud cloud = snapshot();
+  write_leaks();
+  if (!root()) return;
+  if (sim_->air()) write_text_atomically(run_dir_ / "bubbles.csv", state_.bubbles);
+  write_vtp(run_dir_ / name, cloud);
   write_pvd(run_dir_ / "particles.pvd", state_.pvd);
   write_text_atomically(run_dir_ / "log.csv", log_.str());
-  write_leaks();
 }
 
 // A checkpoint holds the loop's state before the stop's own snapshot, so a resumed or
@@ -371,11 +470,11 @@ std::string SolveRun::stop_reason() {
     checkpoint_then_snapshot(false);
     return "end time";
   }
-  if (cavity_volume_ > 0 && sim_->fluid_volume() >= config_.stop_fill_fraction * cavity_volume_) {
+  if (cavity_volume_ > 0 && ranks().sum(sim_->fluid_volume()) >= config_.stop_fill_fraction * cavity_volume_) {
     checkpoint_then_snapshot(true);
     return "fill fraction";
   }
-  if (options_.stop && options_.stop->load()) {
+  if (ranks().max(options_.stop && options_.stop->load() ? 1.0 : 0.0) > 0) {
     checkpoint_then_snapshot(true);
     return "interrupted";
   }
@@ -384,8 +483,9 @@ std::string SolveRun::stop_reason() {
 
 void SolveRun::checkpoint_on_schedule() {
   const bool by_time = config_.checkpoint_time_interval > 0 && sim_->time() >= state_.next_checkpoint_time - kEps;
+  // By wall clock when any rank's says so, so that all write together.
   const bool by_wall = config_.checkpoint_wall_interval > 0 &&
-                       progress_->elapsed_s() - wall_at_checkpoint_ >= config_.checkpoint_wall_interval;
+                       ranks().max(progress_->elapsed_s() - wall_at_checkpoint_ >= config_.checkpoint_wall_interval) > 0;
   if (!by_time && !by_wall) return;
   while (config_.checkpoint_time_interval > 0 && state_.next_checkpoint_time <= sim_->time() + kEps)
     state_.next_checkpoint_time += config_.checkpoint_time_interval;
@@ -394,15 +494,15 @@ void SolveRun::checkpoint_on_schedule() {
 }
 
 void SolveRun::show_progress() {
-  if (options_.quiet) return;
+  if (quiet_) return;
   const double el = progress_->elapsed_s();
   if (el - wall_at_last_ <= 1.0) return;
   const double sps = double(sim_->step_count() - steps_at_last_) / (el - wall_at_last_);
   steps_at_last_ = sim_->step_count();
   wall_at_last_ = el;
   char detail[160];
-  std::snprintf(detail, sizeof detail, "t=%.4gs step %lld, %.0f steps/s, %zu fluid", sim_->time(),
-                (long long)sim_->step_count(), sps, sim_->fluid().size());
+  std::snprintf(detail, sizeof detail, "t=%.4gs step %lld, %.0f steps/s, %.0f fluid", sim_->time(),
+                (long long)sim_->step_count(), sps, global_fluid_);
   progress_->update(sim_->time() - config_.start_time, detail);
 }
 
@@ -420,7 +520,7 @@ RunResult SolveRun::run() {
                         : "";
   std::string resolved = resolved_case_toml(config_);
   resolved.insert(resolved.find('\n') + 1, chosen);  // after the header line
-  write_text_atomically(run_dir_ / "case.resolved.toml", resolved);
+  if (root()) write_text_atomically(run_dir_ / "case.resolved.toml", resolved);
   steps_at_last_ = sim_->step_count();
   progress_.emplace("ladle-solve", config_.end_time - config_.start_time, options_.log_interval_s);
   RunResult result;
@@ -440,20 +540,24 @@ RunResult SolveRun::run() {
       show_progress();
     }
   } catch (const InstabilityError&) {
-    write_vtp(run_dir_ / "diagnostic.vtp", sim_->snapshot());
-    write_text_atomically(run_dir_ / "log.csv", log_.str());
+    // Every rank is here (the guard stops them together): the gathers may run.
+    const PointCloud cloud = snapshot();
     write_leaks();
+    if (root()) {
+      write_vtp(run_dir_ / "diagnostic.vtp", cloud);
+      write_text_atomically(run_dir_ / "log.csv", log_.str());
+    }
     throw;
   }
   log_line();
-  write_text_atomically(run_dir_ / "log.csv", log_.str());
-  if (!options_.quiet) progress_->finish("(" + result.stop_reason + ")");
+  if (root()) write_text_atomically(run_dir_ / "log.csv", log_.str());
+  if (!quiet_) progress_->finish("(" + result.stop_reason + ")");
   result.time = sim_->time();
   result.steps = sim_->step_count();
-  result.leaked = static_cast<long long>(sim_->leaks().size());
-  result.wall_seconds = progress_->elapsed_s();
+  result.leaked = static_cast<long long>(ranks().sum(double(sim_->leaks().size())));
+  result.wall_seconds = ranks().max(progress_->elapsed_s());
   result.summary = summary(result);
-  write_text_atomically(run_dir_ / "run_summary.json", result.summary.dump(2) + "\n");
+  if (root()) write_text_atomically(run_dir_ / "run_summary.json", result.summary.dump(2) + "\n");
   return result;
 }
 
@@ -488,12 +592,12 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   j["stop_reason"] = r.stop_reason;
   j["time_s"] = r.time;
   j["steps"] = r.steps;
-  j["fluid_particles"] = sim.fluid().size();
+  j["fluid_particles"] = (long long)fluid_count();
   j["ghost_particles"] = sim.ghosts().size();
   j["wall_particles"] = sim.walls().size();
   j["leaked_particles"] = r.leaked;
-  j["wall_contacts"] = sim.wall_contacts();
-  j["max_wall_penetration_m"] = sim.max_wall_penetration();
+  j["wall_contacts"] = (long long)ranks().sum(double(sim.wall_contacts()));
+  j["max_wall_penetration_m"] = ranks().max(sim.max_wall_penetration());
   j["sound_speed_m_s"] = config_.sound_speed;
   j["expected_top_speed_m_s"] = expected_speed_.speed;
   j["initial_packing_relaxed_particles"] = sim.relaxed_start().particles;
@@ -501,7 +605,7 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   j["wall_seconds"] = r.wall_seconds;
   j["threads"] = omp_get_max_threads();
   j["rate_loop"] = std::string(sim.rate_loop());
-  j["fluid_volume"] = sim.fluid_volume();
+  j["fluid_volume"] = ranks().sum(sim.fluid_volume());
   j["cavity_volume"] = cavity_volume_;
   for (const auto& g : sim.gates())
     j["gates"].push_back({{"name", g.name},
@@ -513,8 +617,11 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
                         {"rates", pt.rates},     {"integrate", pt.integrate}, {"inlet_and_leaks", pt.inlet},
                         {"air_detect", pt.air_detect}, {"air", pt.air}};
   if (const AirModel* air = sim.air()) j["air"] = air_summary(*air);
+  // MPI ranks: rank 0's phase times; the exchange's (the slowest rank's) and the halo's size.
+  if (ranks().ranks() > 1)
+    for (const auto& [key, value] : ranks().summary()) j["mpi"][key] = value;
   // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
-  const double particle_steps = double(r.steps) * double(sim.fluid().size() + sim.ghosts().size());
+  const double particle_steps = double(r.steps) * (fluid_count() + double(sim.ghosts().size()));
   j["particle_steps_per_second_upper"] = r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0;
   return j;
 }
@@ -522,8 +629,17 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
 }  // namespace
 
 RunResult solve_case(const CaseConfig& config, const RunOptions& options) {
-  SolveRun run(config, options);
-  return run.run();
+  // With several ranks a failure to set up on one must reach all, or the others would wait
+  // for it in their first step.
+  std::unique_ptr<SolveRun> run;
+  try {
+    run = std::make_unique<SolveRun>(config, options);
+  } catch (...) {
+    if (options.any_rank_failed) options.any_rank_failed(true);
+    throw;
+  }
+  if (options.any_rank_failed && options.any_rank_failed(false)) throw OtherRankFailed();
+  return run->run();
 }
 
 }  // namespace ladle

@@ -49,9 +49,11 @@ struct ShepardSample {
 /// within the support: candidates are compacted into it without a branch, then summed, which
 /// spares the mispredicted branch of a stencil where about half the candidates lie beyond it.
 /// `cell` (optional, >= 0) is the cell of `point` in fluid.grid where the caller knows it.
+/// shepard_sums leaves the sums unnormalised (sum f_j V_j W and the weight): what a rank adds
+/// to another's where a neighbourhood spans ranks; `normalised` divides them.
 template <class Kernel>
-ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphSource& fluid, const CellGrid& wrap_grid,
-                             std::vector<std::uint32_t>* scratch = nullptr, int cell = -1) {
+ShepardSample shepard_sums(const Kernel& kernel, const Vec3& point, const SphSource& fluid, const CellGrid& wrap_grid,
+                           std::vector<std::uint32_t>* scratch = nullptr, int cell = -1) {
   ShepardSample s;
   if (fluid.empty()) return s;
   const double support2 = kernel.support() * kernel.support();
@@ -113,11 +115,48 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
       s.v += fluid.v[j] * w;
     }
   }
+  return s;
+}
+
+inline ShepardSample normalised(ShepardSample s) {
   if (s.weight > 0) {
     s.p /= s.weight;
     s.rho /= s.weight;
     s.v /= s.weight;
   }
+  return s;
+}
+
+template <class Kernel>
+ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphSource& fluid, const CellGrid& wrap_grid,
+                             std::vector<std::uint32_t>* scratch = nullptr, int cell = -1) {
+  return normalised(shepard_sums(kernel, point, fluid, wrap_grid, scratch, cell));
+}
+
+/// The unnormalised sums of the ghosts whose neighbourhood spans ranks: `slot[a]` >= 0 places
+/// ghost a's sums at sums[kShepardWidth * slot[a]] (weight, p, rho, v); -1 = finished here.
+constexpr size_t kShepardWidth = 6;
+struct DeferredGhosts {
+  std::vector<std::int32_t> slot;
+  std::vector<std::uint32_t> ghosts;  ///< the ghost of each slot
+  std::vector<double> sums;
+  bool empty() const { return ghosts.empty(); }
+};
+
+inline void put_sums(const ShepardSample& s, double* out) {
+  out[0] = s.weight;
+  out[1] = s.p;
+  out[2] = s.rho;
+  out[3] = s.v[0];
+  out[4] = s.v[1];
+  out[5] = s.v[2];
+}
+inline ShepardSample get_sums(const double* in) {
+  ShepardSample s;
+  s.weight = in[0];
+  s.p = in[1];
+  s.rho = in[2];
+  s.v = Vec3(in[3], in[4], in[5]);
   return s;
 }
 
@@ -158,23 +197,53 @@ struct GhostCells {
   size_t memory_bytes() const { return (detecting_point.capacity() + ghost.capacity()) * sizeof(std::int32_t); }
 };
 
+/// A dry ghost: no fluid near its detecting point, or too little weight there.
+inline void set_ghost_dry(GhostParticles& g, size_t a, const TaitEos& eos) {
+  g.active[a] = 0;
+  g.rho[a] = eos.rho0;
+  g.p[a] = 0.0;
+  g.v[a] = Vec3::Zero();
+  g.m[a] = eos.rho0 * g.volume;
+}
+
+/// Ghost a's values from the normalised Shepard sample at its detecting point.
+inline void assign_ghost(GhostParticles& g, size_t a, const ShepardSample& sample, const TaitEos& eos,
+                         const GhostUpdateParameters& gp) {
+  if (sample.weight < gp.min_weight) {
+    set_ghost_dry(g, a, eos);
+    return;
+  }
+  g.active[a] = 1;
+  const Vec3& xa = g.detecting_point[a];
+  g.v[a] = mirror_ghost_velocity(sample.v, g.normal[a], gp.wall);
+  if (gp.pressure == GhostPressure::Hydrostatic) {
+    // A wall pushes and never pulls: a tensile pressure copied into the ghosts would draw
+    // fluid into the mold (the high-speed fill's jet then crushed particles against the bar).
+    g.p[a] = std::max(0.0, sample.p + sample.rho * gp.gravity.dot(g.x[a] - xa));
+    g.rho[a] = eos.density(g.p[a]);
+  } else {
+    g.p[a] = sample.p;
+    g.rho[a] = sample.rho;
+  }
+  g.m[a] = g.rho[a] * g.volume;
+}
+
 /// Shepard values at the detecting points of ghosts [begin, end) from `fluid`.
 /// A ghost takes part in the fluid's sums only where a fluid particle lies within its support,
 /// so one with none there is set dry without its Shepard sum (gp.skip_unseen): the sum cannot
 /// reach any fluid particle. That skips most of the deepest ghost layer (depth 2.5 dx, seen
 /// only by fluid within 0.1 dx of the wall), whose detecting points, deep in the fluid, cost
 /// the most.
+/// `deferred` (several ranks): the ghosts with a slot get this rank's unnormalised sums in
+/// deferred->sums (zero where it has no fluid near) and are finished by finish_deferred_ghosts
+/// once the ranks' sums are added.
 template <class Kernel>
 void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t end, const SphSource& fluid,
                    const CellGrid& wrap_grid, const TaitEos& eos, const GhostUpdateParameters& gp,
-                   std::vector<std::uint32_t>* work = nullptr, const GhostCells* cells = nullptr) {
-  auto set_dry = [&](size_t a) {
-    g.active[a] = 0;
-    g.rho[a] = eos.rho0;
-    g.p[a] = 0.0;
-    g.v[a] = Vec3::Zero();
-    g.m[a] = eos.rho0 * g.volume;
-  };
+                   std::vector<std::uint32_t>* work = nullptr, const GhostCells* cells = nullptr,
+                   DeferredGhosts* deferred = nullptr) {
+  if (deferred) std::fill(deferred->sums.begin(), deferred->sums.end(), 0.0);
+  auto slot_of = [&](size_t a) { return deferred ? deferred->slot[a] : -1; };
   // 1. No fluid near A' (one lookup; most ghosts early in a fill): dry. The others are listed,
   // so that the Shepard sums, which are all the cost, are shared out evenly: the wet ghosts sit
   // together in the ghosts' cell order, and chunks of the whole range gave one thread most of them.
@@ -186,7 +255,7 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
   for (size_t a = begin; a < end; ++a) {
     const int c = cells ? cells->detecting_point[a] : fluid.grid->cell_of(g.detecting_point[a]);
     if (fluid.grid->stencil_may_hold_particles_at(c)) near.push_back(static_cast<std::uint32_t>(a));
-    else set_dry(a);
+    else if (slot_of(a) < 0) set_ghost_dry(g, a, eos);
   }
   // 2. Shepard sums for the listed ghosts, in small dynamic chunks.
   const size_t n_near = near.size();
@@ -197,31 +266,27 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
 #pragma omp for schedule(dynamic, 16)
   for (size_t q = 0; q < n_near; ++q) {
     const size_t a = near[q];
-    const Vec3 xa = g.detecting_point[a];
+    const int cell = cells ? cells->detecting_point[a] : -1;
+    if (const int slot = slot_of(a); slot >= 0) {
+      // Another rank's fluid may see this ghost where this rank's does not: no shortcut.
+      put_sums(shepard_sums(kernel, g.detecting_point[a], fluid, wrap_grid, &within, cell),
+               &deferred->sums[kShepardWidth * size_t(slot)]);
+      continue;
+    }
     // None within the ghost's own support: the same as a zero weight for every sum that reads it.
     const bool seen = !gp.skip_unseen || fluid_within_support(kernel, g.x[a], fluid, wrap_grid, cells ? cells->ghost[a] : -1);
     const ShepardSample sample =
-        seen ? shepard_sample(kernel, xa, fluid, wrap_grid, &within, cells ? cells->detecting_point[a] : -1) : ShepardSample{};
-    if (sample.weight < gp.min_weight) {
-      set_dry(a);
-      continue;
-    }
-    g.active[a] = 1;
-    const double p_detect = sample.p;
-    const double rho_detect = sample.rho;
-    g.v[a] = mirror_ghost_velocity(sample.v, g.normal[a], gp.wall);
-    if (gp.pressure == GhostPressure::Hydrostatic) {
-      // A wall pushes and never pulls: a tensile pressure copied into the ghosts would draw
-      // fluid into the mold (the high-speed fill's jet then crushed particles against the bar).
-      g.p[a] = std::max(0.0, p_detect + rho_detect * gp.gravity.dot(g.x[a] - xa));
-      g.rho[a] = eos.density(g.p[a]);
-    } else {
-      g.p[a] = p_detect;
-      g.rho[a] = rho_detect;
-    }
-    g.m[a] = g.rho[a] * g.volume;
+        seen ? shepard_sample(kernel, g.detecting_point[a], fluid, wrap_grid, &within, cell) : ShepardSample{};
+    assign_ghost(g, a, sample, eos, gp);
   }
   }
+}
+
+/// The deferred ghosts from the sums of every rank (after RankExchange::sum_in_place).
+inline void finish_deferred_ghosts(GhostParticles& g, const DeferredGhosts& deferred, const TaitEos& eos,
+                                   const GhostUpdateParameters& gp) {
+  for (size_t k = 0; k < deferred.ghosts.size(); ++k)
+    assign_ghost(g, deferred.ghosts[k], normalised(get_sums(&deferred.sums[kShepardWidth * k])), eos, gp);
 }
 
 }  // namespace ladle

@@ -54,6 +54,11 @@ enum class PairPrecision {
   Double,  ///< every pair term in double
   Mixed,   ///< pair terms in float from differences taken in double; sums, positions, time double
 };
+/// How MPI ranks measure their work to decide a new decomposition (parallel/mpi_exchange.hpp).
+enum class BalanceBy {
+  StepTime,       ///< each rank's wall time of its steps, less the time spent waiting for the others
+  ParticleCount,  ///< own fluid plus ghosts: the same decisions on every run (resume bit-identical)
+};
 /// Where the initial fluid blocks start (integrate/relaxed_start.hpp).
 enum class InitialPacking {
   Relaxed,  ///< the mesher's lattice, relaxed to a packing with grad C = 0 before the first step

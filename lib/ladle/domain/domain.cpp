@@ -175,9 +175,9 @@ size_t Domain::add_fluid(const Vec3& x, const Vec3& v) {
   return fluid.push(x, v, settings.rho0, settings.rho0 * particle_volume(), ids.take());
 }
 
-PointCloud Domain::snapshot() const {
+PointCloud Domain::snapshot(bool with_inlet) const {
   PointCloud c;
-  const size_t nf = fluid.size(), ni = inlet.size(), n = nf + ni;
+  const size_t nf = fluid.size(), ni = with_inlet ? inlet.size() : 0, n = nf + ni;
   c.points.reserve(n);
   auto& vel = c.add_field("velocity", 3);
   auto& rho = c.add_field("density", 1);

@@ -107,7 +107,8 @@ struct Domain {
   void reorder_ghosts(const std::vector<std::uint32_t>& order);
 
   /// Fluid and inlet particles with velocity, density, pressure, mass, kind, id (snapshot fields).
-  PointCloud snapshot() const;
+  /// `with_inlet` false: the fluid only (MPI ranks other than 0: the inlet is on every rank).
+  PointCloud snapshot(bool with_inlet = true) const;
 
   /// Restart state (checkpoints, issue 7): everything that evolves, in its current memory order
   /// so that a resumed run sums in the same order and repeats the uninterrupted one bit for

@@ -33,6 +33,9 @@ SolverSettings SolverSettings::from_case(const CaseConfig& c) {
   s.shifting = c.shifting;
   s.shifting_coefficient = c.shifting_coefficient;
   s.pair_precision = c.pair_precision;
+  s.balance = c.balance;
+  s.rebalance_threshold = c.rebalance_threshold;
+  s.rebalance_interval = c.rebalance_interval;
   s.ghost_pressure = c.ghost_pressure;
   s.viscosity_model = c.viscosity_model;
   s.lj_r0 = c.lj_r0_ratio * c.dx;

@@ -43,6 +43,10 @@ struct SolverSettings {
   ShiftingChoice shifting = case_defaults().shifting;
   Real shifting_coefficient = case_defaults().shifting_coefficient;
   PairPrecision pair_precision = case_defaults().pair_precision;
+  // MPI ranks' decomposition (parallel/mpi_exchange.hpp)
+  BalanceBy balance = case_defaults().balance;
+  Real rebalance_threshold = case_defaults().rebalance_threshold;
+  int rebalance_interval = case_defaults().rebalance_interval;
   Real cfl = case_defaults().cfl;
   int periodic_axis = -1;
   Real periodic_lo = 0.0, periodic_hi = 0.0;  ///< m, along periodic_axis

@@ -60,19 +60,34 @@ void place_inlet_particles(const std::vector<GateInlet>& gates, Real t, InletPar
 void advance_gate(GateInlet& gate, Real t, Real dt, const std::function<void(const Vec3&, const Vec3&)>& emit);
 
 /// Pressure, density and mass of n inlet particles at x (gate index gate_of[k]), from the fluid.
+/// `add_other_ranks` (several ranks): the fluid's masses count this rank's own particles only,
+/// and the unnormalised sums of every inlet particle are added over the ranks before use.
 template <class Kernel>
 void update_inlet_pressure(const Kernel& kernel, const std::vector<GateInlet>& gates, const int* gate_of,
                            const Vec3* x, size_t n, const SphSource& fluid, const CellGrid& wrap_grid,
-                           const TaitEos& eos, const Vec3& gravity, Real volume, Real* rho, Real* p, Real* m) {
-  for (size_t k = 0; k < n; ++k) {
+                           const TaitEos& eos, const Vec3& gravity, Real volume, Real* rho, Real* p, Real* m,
+                           const std::function<void(std::vector<double>&)>& add_other_ranks = {}) {
+  auto image_of = [&](size_t k) {
     const GateInlet& gate = gates[size_t(gate_of[k])];
     const Vec3 plane = gate.front_layer.front() + 0.5 * gate.dx * gate.normal;
-    const Vec3 image = x[k] + 2.0 * (plane - x[k]).dot(gate.normal) * gate.normal;
-    const ShepardSample sample = shepard_sample(kernel, image, fluid, wrap_grid);
+    return Vec3(x[k] + 2.0 * (plane - x[k]).dot(gate.normal) * gate.normal);
+  };
+  auto assign = [&](size_t k, const Vec3& image, const ShepardSample& sample) {
     p[k] = sample.weight > 0.05 ? std::max(0.0, sample.p + sample.rho * gravity.dot(x[k] - image)) : 0.0;
     rho[k] = eos.density(p[k]);
     m[k] = rho[k] * volume;
+  };
+  if (!add_other_ranks) {
+    for (size_t k = 0; k < n; ++k) {
+      const Vec3 image = image_of(k);
+      assign(k, image, shepard_sample(kernel, image, fluid, wrap_grid));
+    }
+    return;
   }
+  std::vector<double> sums(kShepardWidth * n);
+  for (size_t k = 0; k < n; ++k) put_sums(shepard_sums(kernel, image_of(k), fluid, wrap_grid), &sums[kShepardWidth * k]);
+  add_other_ranks(sums);
+  for (size_t k = 0; k < n; ++k) assign(k, image_of(k), normalised(get_sums(&sums[kShepardWidth * k])));
 }
 
 }  // namespace ladle

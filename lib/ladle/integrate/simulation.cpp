@@ -31,17 +31,21 @@ std::optional<AirModel> air_model(const SolverSettings& s, const ImageGrid* cavi
 }  // namespace
 
 Simulation::Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity,
-                       StartFrom start)
+                       StartFrom start, RankExchange* ranks)
     : domain_(settings, mesh),
       guard_(guard_geometry(domain_), distance_image(cavity)),
       relaxed_(start == StartFrom::Mesh ? relax_fluid_blocks(domain_, guard_) : RelaxedStart{}),
       air_(air_model(domain_.settings, cavity)),
-      stepper_(make_stepper(domain_, guard_, ranks_, air_ ? &*air_ : nullptr)) {}
+      ranks_(ranks ? *ranks : single_rank_),
+      stepper_(make_stepper(domain_, guard_, ranks_, air_ ? &*air_ : nullptr)) {
+  ranks_.start(domain_);
+}
 
 void Simulation::write_state(StateWriter& out) const {
   domain_.write_state(out);
   out.put<std::uint8_t>(air_.has_value());
   if (air_) air_->write_state(out);
+  ranks_.write_state(out);
 }
 
 void Simulation::read_state(StateReader& in) {
@@ -49,6 +53,7 @@ void Simulation::read_state(StateReader& in) {
   if (in.get<std::uint8_t>() != std::uint8_t(air_.has_value()))
     throw StateFileError("written with another [air] model");
   if (air_) air_->read_state(in);
+  ranks_.read_state(in);
 }
 
 }  // namespace ladle

@@ -33,8 +33,11 @@ class Simulation {
   /// `mesh` holds the particles written by ladle-mesh (fields of geometry/mesher.hpp).
   /// `cavity` (optional) carries `signed_distance` for the wall guard; without it only the
   /// domain box is checked.
+  /// `ranks` (optional, must outlive the Simulation): the other ranks of an MPI run; without
+  /// it the Simulation holds the whole mold (SingleRank). With ranks, every rank builds the
+  /// whole Domain from the mesh and then keeps its subdomain's fluid (RankExchange::start).
   Simulation(const SolverSettings& settings, const PointCloud& mesh, const ImageGrid* cavity = nullptr,
-             StartFrom start = StartFrom::Mesh);
+             StartFrom start = StartFrom::Mesh, RankExchange* ranks = nullptr);
 
   /// Advances one step; `dt_cap` bounds the step (to land on output times).
   void step(Real dt_cap = 1e300) { stepper_->step(domain_, dt_cap); }
@@ -66,7 +69,9 @@ class Simulation {
   const SolverSettings& settings() const { return domain_.settings; }
   PointCloud snapshot() const { return domain_.snapshot(); }
   Real fluid_volume() const { return domain_.fluid_volume(); }
-  /// The domain's state, then the air model's (air/air_model.hpp).
+  const RankExchange& ranks() const { return ranks_; }
+  /// The domain's state, then the air model's (air/air_model.hpp), then the decomposition's
+  /// (nothing on one rank).
   void write_state(StateWriter& out) const;
   void read_state(StateReader& in);
   /// The air model; null with [air] model = "none" or without a cavity image.
@@ -85,7 +90,8 @@ class Simulation {
   WallGuard guard_;
   RelaxedStart relaxed_;
   std::optional<AirModel> air_;
-  SingleRank ranks_;
+  SingleRank single_rank_;
+  RankExchange& ranks_;
   std::unique_ptr<Stepper> stepper_;
 };
 

@@ -73,6 +73,11 @@ class PhasedStepper final : public Stepper {
   void inlets(Domain& dm, WallTally wall);
   /// Throws InstabilityError naming the step, the particle and `what`, then `advice` if any.
   [[noreturn]] void fail(const Domain& dm, size_t i, const std::string& what, const std::string& advice = {}) const;
+  /// With several ranks: every rank stops at a failure any rank found (else the others would
+  /// wait for it at the next reduction); the finder names the particle.
+  void fail_together(const Domain& dm, bool here, size_t i, const std::string& what, const std::string& advice = {}) const;
+  /// The ghosts whose Shepard sums span ranks, for the current decomposition.
+  void defer_shared_ghosts(const Domain& dm);
   SphSource fluid_source(const Domain& dm) const;
   /// Counts a put-back and keeps its depth in `deepest`, flags a leak.
   int guard_particle(FluidParticles& f, size_t i, double& deepest);
@@ -115,6 +120,11 @@ class PhasedStepper final : public Stepper {
   std::vector<Real> fluid_volume_;  ///< their m / rho
   std::vector<Real> inlet_inside_;  ///< each inlet particle's volume inside the cavity
   std::vector<Vec3> shift_direction_;  ///< grad C per fluid particle, zero at a free surface (shifting)
+  // Several ranks: the fluid's masses with the halo copies' set to zero (a Shepard sum that
+  // spans ranks adds each rank's own particles once), and the ghosts whose sums span ranks.
+  std::vector<Real> own_mass_;
+  DeferredGhosts deferred_ghosts_;
+  std::uint64_t deferred_for_ = ~std::uint64_t(0);  ///< the decomposition deferred_ghosts_ is for
   std::vector<Real> shift_volume_;     ///< m / rho per fluid particle, for grad C
 };
 
@@ -175,10 +185,10 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
     total += seconds_since(t0);
   };
   PhaseTimes& times = dm.times;
+  ranks_.exchange_halo(dm);
   timed(times.sort, [&] { sort(dm); });
   if (air_ && air_->due(dm.steps)) timed(times.air_detect, [&] { detect_air(dm); });
   timed(times.predict, [&] { predict(dm); });
-  ranks_.exchange_halo(dm);
   timed(times.ghosts, [&] { ghosts(dm); });
   timed(times.rates, [&] { rates(dm); });
   if (shifting_) timed(times.rates, [&] { shift_directions(dm); });  // counted with the rates (same sweep kind)
@@ -189,8 +199,8 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
     wall = kick_drift(dm);
   });
   if (air_) timed(times.air, [&] { air_->flow_through_vents(dm.dt); });  // Eq. (A5), over this step
-  ranks_.migrate(dm);
   timed(times.inlet, [&] { inlets(dm, wall); });
+  ranks_.migrate(dm);
 }
 
 /// Counting sort of the fluid by cell, its arrays permuted to match; the inlet layers placed
@@ -229,17 +239,22 @@ template <class Kernel, int D, bool Periodic>
 void PhasedStepper<Kernel, D, Periodic>::detect_air(Domain& dm) {
   // The inlet layers behind each gate are metal too: without them the cells at a gate's plane
   // would be a film of "air" between the gate and the metal that has entered.
+  // With several ranks every rank runs the same detection on every rank's own fluid (a
+  // gather each [air] period), so that the bubbles, their pressures and the air model's
+  // state are the same everywhere; the inlet particles are on every rank already.
   const FluidParticles& f = dm.fluid;
-  const size_t n = f.size(), ni = dm.inlet.size();
-  air_points_.resize(n + ni);
-  fluid_volume_.resize(n + ni);
-  for (size_t i = 0; i < n; ++i) {
-    air_points_[i] = f.x[i];
-    fluid_volume_[i] = f.m[i] / f.rho_half[i];
+  const std::uint8_t* copy = f.copy.empty() ? nullptr : f.copy.data();
+  air_points_.clear();
+  fluid_volume_.clear();
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (copy && copy[i]) continue;
+    air_points_.push_back(f.x[i]);
+    fluid_volume_.push_back(f.m[i] / f.rho_half[i]);
   }
-  for (size_t k = 0; k < ni; ++k) {
-    air_points_[n + k] = dm.inlet.x[k];
-    fluid_volume_[n + k] = volume_;
+  ranks_.gather_all(air_points_, fluid_volume_);
+  for (size_t k = 0; k < dm.inlet.size(); ++k) {
+    air_points_.push_back(dm.inlet.x[k]);
+    fluid_volume_.push_back(volume_);
   }
   air_->detect(air_points_, fluid_volume_, dm.time);
 }
@@ -304,10 +319,44 @@ void PhasedStepper<Kernel, D, Periodic>::ghosts(Domain& dm) {
   shepard_grid.mark_stencils_with_particles();
   SphSource shepard_src = fluid_src;
   shepard_src.grid = &shepard_grid;
+  if (ranks_.ranks() == 1) {
+    update_ghosts(kernel_, dm.ghosts, 0, dm.ghosts.size(), shepard_src, fluid_grid_, eos_, gp_, &ghosts_near_fluid_,
+                  &ghost_cells_);
+    update_inlet_pressure(kernel_, dm.gates, inlet_gate_.data(), inlet_x_.data(), inlet_x_.size(), fluid_src,
+                          fluid_grid_, eos_, s_.gravity, volume_, inlet_rho_.data(), inlet_p_.data(), inlet_m_.data());
+    return;
+  }
+  // Several ranks: each Shepard sum counts this rank's own fluid; where a neighbourhood spans
+  // ranks (the deferred ghosts, every inlet particle) the ranks' sums are added before use.
+  const FluidParticles& f = dm.fluid;
+  own_mass_.resize(f.size());
+  for (size_t i = 0; i < f.size(); ++i) own_mass_[i] = f.copy[i] ? 0.0 : f.m[i];
+  shepard_src.m = own_mass_.data();
+  SphSource own_src = fluid_src;
+  own_src.m = own_mass_.data();
+  if (deferred_for_ != ranks_.decomposition()) defer_shared_ghosts(dm);
   update_ghosts(kernel_, dm.ghosts, 0, dm.ghosts.size(), shepard_src, fluid_grid_, eos_, gp_, &ghosts_near_fluid_,
-                &ghost_cells_);
-  update_inlet_pressure(kernel_, dm.gates, inlet_gate_.data(), inlet_x_.data(), inlet_x_.size(), fluid_src,
-                        fluid_grid_, eos_, s_.gravity, volume_, inlet_rho_.data(), inlet_p_.data(), inlet_m_.data());
+                &ghost_cells_, &deferred_ghosts_);
+  ranks_.sum_in_place(deferred_ghosts_.sums);
+  finish_deferred_ghosts(dm.ghosts, deferred_ghosts_, eos_, gp_);
+  update_inlet_pressure(kernel_, dm.gates, inlet_gate_.data(), inlet_x_.data(), inlet_x_.size(), own_src, fluid_grid_,
+                        eos_, s_.gravity, volume_, inlet_rho_.data(), inlet_p_.data(), inlet_m_.data(),
+                        [&](std::vector<double>& sums) { ranks_.sum_in_place(sums); });
+}
+
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::defer_shared_ghosts(const Domain& dm) {
+  const GhostParticles& g = dm.ghosts;
+  DeferredGhosts& d = deferred_ghosts_;
+  d.slot.assign(g.size(), -1);
+  d.ghosts.clear();
+  for (size_t a = 0; a < g.size(); ++a) {
+    if (ranks_.sums_are_local(g.detecting_point[a], g.x[a])) continue;
+    d.slot[a] = std::int32_t(d.ghosts.size());
+    d.ghosts.push_back(std::uint32_t(a));
+  }
+  d.sums.assign(kShepardWidth * d.ghosts.size(), 0.0);
+  deferred_for_ = ranks_.decomposition();
 }
 
 /// Eq. (6), strain rate, Eq. (7) with Eqs. (9), (10), (16): the fused one-pass loop, or the
@@ -368,6 +417,13 @@ void PhasedStepper<Kernel, D, Periodic>::shift_directions(const Domain& dm) {
 }
 
 template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::fail_together(const Domain& dm, bool here, size_t i, const std::string& what,
+                                                        const std::string& advice) const {
+  if (here) fail(dm, i, what, advice);
+  throw InstabilityError("instability at step " + std::to_string(dm.steps) + " on another rank: " + what, false);
+}
+
+template <class Kernel, int D, bool Periodic>
 void PhasedStepper<Kernel, D, Periodic>::fail(const Domain& dm, size_t i, const std::string& what,
                                                const std::string& advice) const {
   std::ostringstream o;
@@ -387,10 +443,12 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
   const double rho0 = s_.rho0;
   double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
   long bad = -1;
+  const std::uint8_t* copy = f.copy.empty() ? nullptr : f.copy.data();  // halo copies: their owner's
 #pragma omp parallel if (n > kParallelStream) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
   for_share(partition_, n, [&](size_t i) {
     f.v[i] = f.v_half[i] + half_prev * f.a[i];
     f.rho[i] = f.rho_half[i] + half_prev * f.drho[i];
+    if (copy && copy[i]) return;
     const double v2 = f.v[i].squaredNorm();
     vmax2 = std::max(vmax2, v2);
     amax2 = std::max(amax2, f.a[i].squaredNorm());
@@ -401,26 +459,29 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
       bad = long(i);
     }
   });
+  const double local_dev = dev;
   vmax2 = ranks_.max(vmax2);
   amax2 = ranks_.max(amax2);
+  dev = ranks_.max(dev);
   StepDiagnostics& dg = dm.diagnostics;
   dg.kinetic_energy = ranks_.sum(ke);
   dg.max_speed = std::sqrt(vmax2);
-  dg.max_density_deviation = ranks_.max(dev);
+  dg.max_density_deviation = dev;
   dg.max_acceleration = std::sqrt(amax2);
   double vmax_inlet = 0.0;
   for (const auto& g : dm.gates) vmax_inlet = std::max(vmax_inlet, g.speed(dm.time));
   const double vmax = std::max(dg.max_speed, vmax_inlet);
-  if (bad >= 0) fail(dm, size_t(bad), "non-finite velocity, density or acceleration");
+  if (ranks_.max(bad >= 0 ? 1.0 : 0.0) > 0)
+    fail_together(dm, bad >= 0, size_t(std::max(bad, 0L)), "non-finite velocity, density or acceleration");
   if (dev > s_.max_density_deviation) {
     size_t worst = 0;
     for (size_t i = 0; i < n; ++i)
-      if (std::abs(f.rho[i] - rho0) > std::abs(f.rho[worst] - rho0)) worst = i;
+      if ((!copy || !copy[i]) && std::abs(f.rho[i] - rho0) > std::abs(f.rho[worst] - rho0)) worst = i;
     std::ostringstream o;
     o << "density deviation " << dev * 100 << " % exceeds max_density_deviation " << s_.max_density_deviation * 100
       << " %";
     const GuardScene scene{dev, s_.max_density_deviation, vmax, s_.sound_speed, s_.h};
-    fail(dm, worst, o.str(), guard_advice(scene));
+    fail_together(dm, local_dev == dev, worst, o.str(), guard_advice(scene));
   }
   const double dt_cfl = s_.cfl * s_.h / (s_.sound_speed + vmax);
   const double dt_force = amax2 > 0 ? 0.25 * std::sqrt(s_.h / std::sqrt(amax2)) : 1e300;
@@ -436,9 +497,10 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
   if (dm.dt < s_.min_time_step && limit != TimeStepLimit::Output) {
     size_t worst = 0;
     for (size_t i = 0; i < n; ++i)
-      if (f.a[i].squaredNorm() > f.a[worst].squaredNorm()) worst = i;
-    fail(dm, worst,
-         "time step " + std::to_string(dm.dt) + " s below min_time_step (limit: " + std::string(limit_name(limit)) + ")");
+      if ((!copy || !copy[i]) && f.a[i].squaredNorm() > f.a[worst].squaredNorm()) worst = i;
+    fail_together(dm, dt == dm.dt, worst,
+                  "time step " + std::to_string(dm.dt) + " s below min_time_step (limit: " +
+                      std::string(limit_name(limit)) + ")");
   }
 }
 
@@ -462,8 +524,13 @@ auto PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) -> WallTally {
   leaving_.resize(n);
   long long contacts = 0;
   double deepest = 0.0;
+  const std::uint8_t* copy = f.copy.empty() ? nullptr : f.copy.data();
 #pragma omp parallel if (n > kParallelStream) reduction(+ : contacts) reduction(max : deepest)
   for_share(partition_, n, [&](size_t i) {
+    if (copy && copy[i]) {  // its owner moves it; migrate drops the copy
+      leaving_[i] = 0;
+      return;
+    }
     f.v_half[i] = f.v[i] + half * f.a[i];
     f.rho_half[i] = f.rho[i] + half * f.drho[i];
     f.x[i] += dt * f.v_half[i];
@@ -483,8 +550,13 @@ template <class Kernel, int D, bool Periodic>
 void PhasedStepper<Kernel, D, Periodic>::inlets(Domain& dm, WallTally wall) {
   FluidParticles& f = dm.fluid;
   const size_t n = f.size();
+  // Every rank advances every gate; the rank that owns a new particle's place adds it, and
+  // all take its id, so that ids are the same on any number of ranks.
   for (GateInlet& gate : dm.gates)
-    advance_gate(gate, dm.time - dm.dt, dm.dt, [&](const Vec3& x, const Vec3& vel) { dm.add_fluid(x, vel); });
+    advance_gate(gate, dm.time - dm.dt, dm.dt, [&](const Vec3& x, const Vec3& vel) {
+      if (ranks_.owns(x)) dm.add_fluid(x, vel);
+      else dm.ids.take();
+    });
   const size_t nl = f.size();
   leaving_.resize(nl);
   for (size_t i = n; i < nl; ++i) wall.contacts += guard_particle(f, i, wall.deepest);

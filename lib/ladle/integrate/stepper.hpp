@@ -4,19 +4,21 @@
 /// once from the resolved settings: `make_stepper` picks the kernel, the dimension and the
 /// periodic minimum image, the rate loop and every constant of the physics, and the step
 /// never re-decides them. Phases (leapfrog, Eq. (12), Liu & Liu 2003 section 4.4.3):
+///               -> RankExchange::exchange_halo (copies of the neighbours' fluid)
 ///   sort        fluid into cells (section 2.5), inlet layers placed and sorted
 ///   air         every [air] period steps: the dry regions, the bubbles and their pressures
 ///               (air/air_model.hpp); stops the run when a bubble is compressed past the model
 ///   predict     v_n, rho_n from the half step and the last step's rates; p from Eq. (11)
-///               -> RankExchange::exchange_halo
 ///   ghosts      Type II ghosts from their detecting points, Eqs. (13)-(15); inlet pressure
+///               -> RankExchange::sum_in_place (the sums that span ranks)
 ///   rates       continuity Eq. (6), momentum Eq. (7) with Eqs. (9), (10), (16); then the
 ///               bubbles' pressure on the metal, Eq. (A2) of air/air_model.hpp
 ///   choose_dt   corrector, diagnostics, CFL / force / viscous limits -> RankExchange::min, max, sum
 ///   kick_drift  kick, drift and the wall guard's put-back and leak test
-///               -> RankExchange::migrate
 ///   inlets      gates advance, full layers turn into fluid (section 2.4), leaks are removed
+///               -> RankExchange::migrate
 #include <memory>
+#include <string>
 #include <stdexcept>
 #include <string_view>
 
@@ -28,8 +30,12 @@
 namespace ladle {
 
 /// Raised by the instability guard; the caller writes a diagnostic snapshot and exits non-zero.
+/// With several ranks every rank raises it at the same step; `found_here` is false on the
+/// ranks that only learnt of it from another, which print nothing.
 struct InstabilityError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit InstabilityError(const std::string& what, bool found_here = true)
+      : std::runtime_error(what), found_here(found_here) {}
+  bool found_here = true;
 };
 
 class Stepper {

@@ -398,7 +398,7 @@ CaseConfig parse_case(const std::string& text, const std::string& name, const st
   read_keys(mold, c, src, "mold", [](const CaseKey& k) { return k.only_2d; });
   mold.finish();
 
-  for (const char* section : {"particles", "fluid", "wall", "solver", "air", "checkpoint", "post"}) {
+  for (const char* section : {"particles", "fluid", "wall", "solver", "air", "parallel", "checkpoint", "post"}) {
     Section s(sub(section, section == std::string_view("particles")), section, name, c.mold_unit_scale);
     read_keys(s, c, src, section);
     s.finish();

@@ -69,6 +69,11 @@ struct CaseConfig {
   Real max_density_deviation = 0.3;  ///< instability guard, fraction of rho0 (impacts spike locally)
   Real min_time_step = 1e-9;         ///< s, instability guard
 
+  // [parallel] (MPI ranks)
+  BalanceBy balance = BalanceBy::StepTime;
+  Real rebalance_threshold = 0.1;    ///< bisect again when the largest work exceeds the mean by this share
+  int rebalance_interval = 100;      ///< steps between the ranks' comparisons of their work
+
   // [checkpoint]
   Real checkpoint_wall_interval = 600.0;  ///< s of wall-clock time between restart states, 0 = never
   Real checkpoint_time_interval = 0.0;    ///< s of simulated time between restart states, 0 = never

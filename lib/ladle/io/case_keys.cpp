@@ -286,6 +286,18 @@ std::vector<CaseKey> output_keys() {
       {.section = "checkpoint", .name = "time_interval", .type = T::Quantity, .quantity = Q::Time, .range = kInterval,
        .meaning = "simulated time between checkpoints; 0 = none by simulated time",
        .bind = member<&CaseConfig::checkpoint_time_interval>()},
+      {.section = "parallel", .name = "balance", .type = T::Choice,
+       .choices = {{"step_time", long(BalanceBy::StepTime)}, {"particle_count", long(BalanceBy::ParticleCount)}},
+       .meaning = "with MPI ranks, how a rank's work is measured: `step_time` (its steps' wall time less the time it "
+                  "waits for the others) or `particle_count` (own fluid and ghosts; the same decompositions on every "
+                  "run, so `--resume` is bit-identical)",
+       .bind = member<&CaseConfig::balance>()},
+      {.section = "parallel", .name = "rebalance_threshold", .range = KeyRange{.lo = 0, .hi = 10},
+       .meaning = "with MPI ranks, bisect again when the largest rank's work exceeds the mean by this fraction",
+       .bind = member<&CaseConfig::rebalance_threshold>()},
+      {.section = "parallel", .name = "rebalance_interval", .type = T::Integer, .range = KeyRange{.lo = 1},
+       .meaning = "with MPI ranks, steps between the ranks' comparisons of their work",
+       .bind = member<&CaseConfig::rebalance_interval>()},
       {.section = "post", .name = "critical_gate_velocity", .type = T::Quantity, .quantity = Q::Velocity,
        .meaning = "gate speeds above it are flagged (about 0.5 m/s for aluminium alloys, after Campbell)",
        .bind = member<&CaseConfig::critical_gate_velocity>()},

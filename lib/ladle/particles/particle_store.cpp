@@ -37,6 +37,7 @@ void FluidParticles::resize(size_t n) {
   m.resize(n, 0.0);
   if (with_strain) strain.resize(n, {0, 0, 0, 0, 0, 0});
   id.resize(n, -1);
+  if (!copy.empty()) copy.resize(n, 0);
 }
 
 size_t FluidParticles::push(const Vec3& pos, const Vec3& vel, Real density, Real mass, std::int64_t pid) {
@@ -58,6 +59,7 @@ size_t FluidParticles::memory_bytes() const {
   for (auto* f : {&rho, &rho_half, &drho, &p, &m, &scratch_real_}) b += f->capacity() * sizeof(Real);
   b += strain.capacity() * sizeof(strain[0]);
   b += (id.capacity() + scratch_id_.capacity()) * sizeof(std::int64_t);
+  b += copy.capacity() + scratch_copy_.capacity();
   return b;
 }
 
@@ -80,6 +82,7 @@ void FluidParticles::swap_remove(size_t i) {
   remove_at(m, i);
   if (with_strain) remove_at(strain, i);
   remove_at(id, i);
+  if (!copy.empty()) remove_at(copy, i);
 }
 
 void FluidParticles::permute(const std::vector<std::uint32_t>& order, const ThreadPartition* partition) {
@@ -101,6 +104,7 @@ void FluidParticles::permute(const std::vector<std::uint32_t>& order, const Thre
     apply(drho, order, scratch_real_, split);
     apply(m, order, scratch_real_, split);
     apply(id, order, scratch_id_, split);
+    if (!copy.empty()) apply(copy, order, scratch_copy_, split);
   }
 }
 

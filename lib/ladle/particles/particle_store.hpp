@@ -33,6 +33,10 @@ struct FluidParticles {
   std::vector<Real> m;         ///< kg
   std::vector<std::array<Real, 6>> strain;  ///< shear strain rate eps^{ab} (xx yy zz xy xz yz), 1/s
   std::vector<std::int64_t> id;
+  /// With several ranks, during a step only: 1 for a halo copy of another rank's particle
+  /// (parallel/mpi_exchange.hpp). Empty between steps and on one rank, so that the serial
+  /// step, the snapshots and the checkpoints never see it.
+  std::vector<std::uint8_t> copy;
   /// Whether `strain` is kept (the strain-rate viscosity model only); otherwise it stays empty.
   bool with_strain = true;
 
@@ -56,6 +60,7 @@ struct FluidParticles {
   std::vector<Vec3> scratch_vec_;
   std::vector<Real> scratch_real_;
   std::vector<std::int64_t> scratch_id_;
+  std::vector<std::uint8_t> scratch_copy_;
 };
 
 struct GhostParticles {

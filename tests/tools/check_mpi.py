@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""ladle-solve on MPI ranks agrees with the run on one (issue 19).
+
+  check_mpi.py LADLE_MESH LADLE_SOLVE SNAPSHOT_DIFF MPIEXEC SOURCE_DIR
+
+1. The 3D dam break (data/cases/validation/dam-break-3d.toml) to t = 0.02 s, about 500 steps,
+   on 1, 2 and 4 ranks (oversubscribed), against the plain run (no mpirun): the same fluid
+   ids, positions within 1e-9 m, the same steps and leaks.
+2. The seed high-speed fill at dx = 2 mm to 0.08 s (the jet, its impact on the obstacle, the
+   first trapped air) on 2 and 4 ranks: positions within 1e-9 m at the first snapshot past
+   step 500, the same leaks, injected volume and bubbles (count; volumes within 3 %) at the stop.
+3. Failures reach every rank: a case that one rank cannot run ends all of them with exit code
+   2 and one line (no hang), and a checkpoint written by 2 ranks is refused on 4 with one line.
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+TOLERANCE_M = 1e-9
+
+
+def make_case(source_dir, work, src, name, replace, extra=""):
+    out = []
+    for line in open(os.path.join(source_dir, "data", "cases", src)):
+        key = line.split("=")[0].strip()
+        if key == "output":
+            line = f'output = "{os.path.join(work, name)}"\n'
+        elif key == "file":
+            line = f'file = "{os.path.join(source_dir, "data", "molds", os.path.basename(line.split(chr(34))[1]))}"\n'
+        elif key in replace:
+            line = f"{key} = {replace[key]}\n"
+        out.append(line)
+    path = os.path.join(work, name + ".toml")
+    with open(path, "w") as f:
+        f.writelines(out)
+        f.write(extra)
+    return path
+
+
+def log_rows(run_dir):
+    with open(os.path.join(run_dir, "log.csv")) as f:
+        return list(csv.DictReader(l for l in f if not l.startswith("#")))
+
+
+def snapshot_after(run_dir, step):
+    """The first snapshot at or past `step` (from log.csv's rows and the .pvd's times)."""
+    import xml.etree.ElementTree as ET
+    rows = log_rows(run_dir)
+    t = next(float(r["time_s"]) for r in rows if int(r["step"]) >= step)
+    sets = ET.parse(os.path.join(run_dir, "particles.pvd")).getroot().iter("DataSet")
+    return next(os.path.join(run_dir, d.get("file")) for d in sets if float(d.get("timestep")) >= t - 1e-12)
+
+
+def bubbles_at_stop(run_dir):
+    path = os.path.join(run_dir, "bubbles.csv")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(l for l in f if not l.startswith("#")) if not r["event"]]
+    last = max((float(r["time_s"]) for r in rows), default=None)
+    return sorted(float(r["volume"]) for r in rows if float(r["time_s"]) == last)
+
+
+class Checker:
+    def __init__(self, mesh, solve, diff, mpiexec):
+        self.mesh, self.solve, self.diff, self.mpiexec = mesh, solve, diff, mpiexec
+        self.env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+                        OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+        self.problems = []
+
+    def run(self, case, ranks, *args, check=True):
+        cmd = ([self.mpiexec, "--oversubscribe", "-n", str(ranks)] if ranks else []) + [self.solve, case, "--quiet", *args]
+        p = subprocess.run(cmd, env=self.env, capture_output=True, text=True, timeout=600)
+        if check and p.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()}")
+        return p
+
+    def compare(self, what, a, b):
+        d = json.loads(subprocess.run([self.diff, a, b], check=True, capture_output=True, text=True).stdout)
+        ok = d["same_ids"] and d["max_position_difference_m"] <= TOLERANCE_M
+        print(f"check_mpi: {what}: {d['count_b']} particles, ids {'agree' if d['same_ids'] else 'DIFFER'}, "
+              f"positions within {d['max_position_difference_m']:.3g} m, velocities {d['max_velocity_difference_m_s']:.3g} m/s")
+        if not ok:
+            self.problems.append(f"{what}: {d}")
+
+    def same(self, what, a, b):
+        if a != b:
+            self.problems.append(f"{what}: {a} against {b} on one rank")
+
+
+def dam_break(c, source_dir, work):
+    cases = {}
+    for ranks in (None, 1, 2, 4):
+        name = f"dam3d-{ranks or 'plain'}"
+        cases[ranks] = make_case(source_dir, work, "validation/dam-break-3d.toml", name,
+                                 {"end_time": "0.02", "output_interval": "0.02"})
+        if ranks is None:
+            subprocess.run([c.mesh, cases[ranks]], env=c.env, check=True, stdout=subprocess.DEVNULL)
+            mesh_dir = os.path.join(work, name, "mesh")
+        else:
+            shutil.copytree(mesh_dir, os.path.join(work, name, "mesh"))
+        c.run(cases[ranks], ranks)
+    ref = os.path.join(work, "dam3d-plain", "run")
+    ref_log = log_rows(ref)[-1]
+    for ranks in (1, 2, 4):
+        run = os.path.join(work, f"dam3d-{ranks}", "run")
+        c.compare(f"3D dam break, {ranks} rank(s), step {ref_log['step']}", os.path.join(ref, "particles_000001.vtp"),
+                  os.path.join(run, "particles_000001.vtp"))
+        last = log_rows(run)[-1]
+        for key in ("step", "leaked", "fluid_count", "wall_contacts"):
+            c.same(f"3D dam break, {ranks} ranks, {key}", last[key], ref_log[key])
+        summary = json.load(open(os.path.join(run, "run_summary.json")))
+        if ranks > 1:
+            mpi = summary["mpi"]
+            print(f"check_mpi: 3D dam break, {ranks} ranks: halo copies {mpi['halo_copies_per_own_particle']:.3f} "
+                  f"per own particle, {int(mpi['decompositions'])} decomposition(s)")
+
+
+def seed_fill(c, source_dir, work):
+    replace = {"dx": "2", "end_time": "0.08", "output_interval": "0.005"}
+    ref_case = make_case(source_dir, work, "seed-high-speed.toml", "seed-plain", replace)
+    subprocess.run([c.mesh, ref_case], env=c.env, check=True, stdout=subprocess.DEVNULL)
+    c.run(ref_case, None)
+    ref = os.path.join(work, "seed-plain", "run")
+    ref_snap = snapshot_after(ref, 500)
+    ref_last = log_rows(ref)[-1]
+    ref_bubbles = bubbles_at_stop(ref)
+    if not ref_bubbles:
+        c.problems.append("the seed fill's reference run trapped no air by 0.08 s: the air goes untested")
+    for ranks in (2, 4):
+        name = f"seed-{ranks}"
+        case = make_case(source_dir, work, "seed-high-speed.toml", name, replace)
+        shutil.copytree(os.path.join(work, "seed-plain", "mesh"), os.path.join(work, name, "mesh"))
+        c.run(case, ranks)
+        run = os.path.join(work, name, "run")
+        c.compare(f"seed fill, {ranks} ranks, {os.path.basename(ref_snap)}", ref_snap,
+                  os.path.join(run, os.path.basename(ref_snap)))
+        last = log_rows(run)[-1]
+        for key in ("step", "leaked", "injected_volume", "fluid_count"):
+            c.same(f"seed fill, {ranks} ranks, {key}", last[key], ref_last[key])
+        bubbles = bubbles_at_stop(run)
+        worst = max((abs(a - b) / b for a, b in zip(bubbles, ref_bubbles)), default=0.0)
+        print(f"check_mpi: seed fill, {ranks} ranks: {len(bubbles)} bubbles at the stop ({len(ref_bubbles)} on one), "
+              f"volumes within {100 * worst:.2g} %")
+        if len(bubbles) != len(ref_bubbles) or worst > 0.03:
+            c.problems.append(f"seed fill, {ranks} ranks: bubbles {bubbles} against {ref_bubbles}")
+
+
+def failures(c, source_dir, work):
+    # A mesh that is missing is seen by every rank: one line, exit code 2.
+    case = make_case(source_dir, work, "validation/dam-break-3d.toml", "nomesh", {})
+    p = c.run(case, 2, check=False)
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    if p.returncode != 2 or len(lines) != 1:
+        c.problems.append(f"missing mesh on 2 ranks: exit {p.returncode}, stderr {lines}")
+    # A checkpoint of 2 ranks resumed on 4: refused with one line.
+    case = os.path.join(work, "dam3d-2.toml")
+    p = c.run(case, 4, "--resume", check=False)
+    lines = [l for l in p.stderr.splitlines() if l.strip() and "warning" not in l]
+    print(f"check_mpi: resume of a 2-rank run on 4 ranks: exit {p.returncode}: {lines[-1] if lines else ''}")
+    if p.returncode != 2 or len(lines) != 1 or "by 4 ranks" not in lines[0]:
+        c.problems.append(f"resume on another rank count: exit {p.returncode}, stderr {p.stderr}")
+
+
+def main():
+    mesh, solve, diff, mpiexec, source_dir = sys.argv[1:6]
+    c = Checker(mesh, solve, diff, mpiexec)
+    work = tempfile.mkdtemp(prefix="ladle_mpi_")
+    try:
+        dam_break(c, source_dir, work)
+        seed_fill(c, source_dir, work)
+        failures(c, source_dir, work)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    for p in c.problems:
+        print("check_mpi: FAIL:", p)
+    return 1 if c.problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
