@@ -6,10 +6,11 @@
 
 1. The 3D dam break (data/cases/validation/dam-break-3d.toml) to t = 0.02 s, about 500 steps,
    on 1, 2 and 4 ranks (oversubscribed), against the plain run (no mpirun): the same fluid
-   ids, positions within 1e-9 m, the same steps and leaks.
-2. The seed high-speed fill at dx = 2 mm to 0.08 s (the jet, its impact on the obstacle, the
-   first trapped air) on 2 and 4 ranks: positions within 1e-9 m at the first snapshot past
-   step 500, the same leaks, injected volume and bubbles (count; volumes within 3 %) at the stop.
+   ids, positions within 1e-9 m (1 rank: identical), the same steps and leaks.
+2. The seed high-speed fill at dx = 2 mm to 0.2005 s (the jet, its impact on the obstacle, two
+   pores) on 2 and 4 ranks: positions within 1e-9 m at the first snapshot past step 500 and at
+   0.035 s, the same leaks and injected volume, and the same large pores at the stop, each
+   within 20 % of its area (the fill's own spread after the impact; see below).
 3. Failures reach every rank: a case that one rank cannot run ends all of them with exit code
    2 and one line (no hang), and a checkpoint written by 2 ranks is refused on 4 with one line.
 """
@@ -74,15 +75,16 @@ class Checker:
         self.problems = []
 
     def run(self, case, ranks, *args, check=True):
-        cmd = ([self.mpiexec, "--oversubscribe", "-n", str(ranks)] if ranks else []) + [self.solve, case, "--quiet", *args]
+        # -q: mpirun's own notes on a rank's exit code would follow ladle-solve's one line.
+        cmd = ([self.mpiexec, "-q", "--oversubscribe", "-n", str(ranks)] if ranks else []) + [self.solve, case, "--quiet", *args]
         p = subprocess.run(cmd, env=self.env, capture_output=True, text=True, timeout=600)
         if check and p.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()}")
         return p
 
-    def compare(self, what, a, b):
+    def compare(self, what, a, b, tolerance=TOLERANCE_M):
         d = json.loads(subprocess.run([self.diff, a, b], check=True, capture_output=True, text=True).stdout)
-        ok = d["same_ids"] and d["max_position_difference_m"] <= TOLERANCE_M
+        ok = d["same_ids"] and d["max_position_difference_m"] <= tolerance
         print(f"check_mpi: {what}: {d['count_b']} particles, ids {'agree' if d['same_ids'] else 'DIFFER'}, "
               f"positions within {d['max_position_difference_m']:.3g} m, velocities {d['max_velocity_difference_m_s']:.3g} m/s")
         if not ok:
@@ -109,8 +111,9 @@ def dam_break(c, source_dir, work):
     ref_log = log_rows(ref)[-1]
     for ranks in (1, 2, 4):
         run = os.path.join(work, f"dam3d-{ranks}", "run")
+        # One rank under mpirun is the serial run, bit for bit.
         c.compare(f"3D dam break, {ranks} rank(s), step {ref_log['step']}", os.path.join(ref, "particles_000001.vtp"),
-                  os.path.join(run, "particles_000001.vtp"))
+                  os.path.join(run, "particles_000001.vtp"), 0.0 if ranks == 1 else TOLERANCE_M)
         last = log_rows(run)[-1]
         for key in ("step", "leaked", "fluid_count", "wall_contacts"):
             c.same(f"3D dam break, {ranks} ranks, {key}", last[key], ref_log[key])
@@ -122,32 +125,43 @@ def dam_break(c, source_dir, work):
 
 
 def seed_fill(c, source_dir, work):
-    replace = {"dx": "2", "end_time": "0.08", "output_interval": "0.005"}
+    # 0.2005 s: the layers the gate releases do not land on the end time (at 2.1 m/s a layer of
+    # 2 mm every 0.952 ms; a stop on one would leave the last layer to rounding).
+    replace = {"dx": "2", "end_time": "0.2005", "output_interval": "0.005"}
     ref_case = make_case(source_dir, work, "seed-high-speed.toml", "seed-plain", replace)
     subprocess.run([c.mesh, ref_case], env=c.env, check=True, stdout=subprocess.DEVNULL)
     c.run(ref_case, None)
     ref = os.path.join(work, "seed-plain", "run")
-    ref_snap = snapshot_after(ref, 500)
     ref_last = log_rows(ref)[-1]
     ref_bubbles = bubbles_at_stop(ref)
     if not ref_bubbles:
-        c.problems.append("the seed fill's reference run trapped no air by 0.08 s: the air goes untested")
+        c.problems.append("the seed fill's reference run trapped no air by 0.2 s: the air goes untested")
     for ranks in (2, 4):
         name = f"seed-{ranks}"
         case = make_case(source_dir, work, "seed-high-speed.toml", name, replace)
         shutil.copytree(os.path.join(work, "seed-plain", "mesh"), os.path.join(work, name, "mesh"))
         c.run(case, ranks)
         run = os.path.join(work, name, "run")
-        c.compare(f"seed fill, {ranks} ranks, {os.path.basename(ref_snap)}", ref_snap,
-                  os.path.join(run, os.path.basename(ref_snap)))
+        # Step 500, and 0.035 s, before the jet meets the obstacle (and off the times a layer
+        # lands on): from there on a particle that grazes the wall is put back in one run and
+        # not in the other, and the runs part by millimetres.
+        for snap in (snapshot_after(ref, 500), os.path.join(ref, "particles_000007.vtp")):
+            c.compare(f"seed fill, {ranks} ranks, {os.path.basename(snap)}", snap, os.path.join(run, os.path.basename(snap)))
         last = log_rows(run)[-1]
-        for key in ("step", "leaked", "injected_volume", "fluid_count"):
+        for key in ("leaked", "injected_volume", "fluid_count"):
             c.same(f"seed fill, {ranks} ranks, {key}", last[key], ref_last[key])
+        # The pores at the stop: the same large bubbles (5 % of the trapped air or more), each
+        # within 20 % of its area, the total within 20 %. Loose, because after the impact the
+        # fill is chaotic: on one rank a change of gravity by 1e-12 moves the two pores' areas
+        # by 7 % and 3 % at 0.2 s (docs/performance.md, "MPI ranks"); the tight test is above.
         bubbles = bubbles_at_stop(run)
-        worst = max((abs(a - b) / b for a, b in zip(bubbles, ref_bubbles)), default=0.0)
-        print(f"check_mpi: seed fill, {ranks} ranks: {len(bubbles)} bubbles at the stop ({len(ref_bubbles)} on one), "
-              f"volumes within {100 * worst:.2g} %")
-        if len(bubbles) != len(ref_bubbles) or worst > 0.03:
+        total, ref_total = sum(bubbles), sum(ref_bubbles)
+        big = [b for b in ref_bubbles if b >= 0.05 * ref_total]
+        mine = [b for b in bubbles if b >= 0.05 * total]
+        worst = max((min(abs(a - b) / b for a in bubbles) for b in big), default=0.0) if bubbles else 1.0
+        print(f"check_mpi: seed fill, {ranks} ranks: {len(mine)} large bubbles at the stop ({len(big)} on one), "
+              f"each within {100 * worst:.2g} %, trapped area {total:.4g} m2 ({ref_total:.4g} on one)")
+        if len(mine) != len(big) or worst > 0.2 or abs(total - ref_total) > 0.2 * ref_total:
             c.problems.append(f"seed fill, {ranks} ranks: bubbles {bubbles} against {ref_bubbles}")
 
 
@@ -156,12 +170,13 @@ def failures(c, source_dir, work):
     case = make_case(source_dir, work, "validation/dam-break-3d.toml", "nomesh", {})
     p = c.run(case, 2, check=False)
     lines = [l for l in p.stderr.splitlines() if l.strip()]
+    print(f"check_mpi: missing mesh on 2 ranks: exit {p.returncode}: {lines}")
     if p.returncode != 2 or len(lines) != 1:
         c.problems.append(f"missing mesh on 2 ranks: exit {p.returncode}, stderr {lines}")
     # A checkpoint of 2 ranks resumed on 4: refused with one line.
     case = os.path.join(work, "dam3d-2.toml")
     p = c.run(case, 4, "--resume", check=False)
-    lines = [l for l in p.stderr.splitlines() if l.strip() and "warning" not in l]
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
     print(f"check_mpi: resume of a 2-rank run on 4 ranks: exit {p.returncode}: {lines[-1] if lines else ''}")
     if p.returncode != 2 or len(lines) != 1 or "by 4 ranks" not in lines[0]:
         c.problems.append(f"resume on another rank count: exit {p.returncode}, stderr {p.stderr}")

@@ -73,6 +73,33 @@ def first_bubble_step(ref_dir):
     return next((int(r[1]) for r in rows if float(r[0]) >= closed[0]), None)
 
 
+def session_members(sid):
+    """The processes of session `sid` (mpirun puts each rank in a process group of its own, so
+    a kill of mpirun's group would leave the ranks running)."""
+    members = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    zombie = f.read().rsplit(")", 1)[1].split()[0] == "Z"  # dead, not yet reaped
+                if not zombie and os.getsid(int(entry)) == sid:
+                    members.append(int(entry))
+            except (OSError, IndexError):
+                pass
+    return members
+
+
+def kill_session(sid):
+    """SIGKILL to every process of the session; returns when none is left."""
+    while members := session_members(sid):
+        for pid in members:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.01)
+
+
 def killed_run(cmd, run_dir, rng, env, min_step):
     """Starts cmd, waits for a checkpoint newer than those present and of step `min_step` or
     later, kills it with SIGKILL after a random delay. Returns True if it was killed, False if it
@@ -84,7 +111,7 @@ def killed_run(cmd, run_dir, rng, env, min_step):
     time.sleep(rng.uniform(0.0, 0.4))
     if p.poll() is not None:
         return False
-    os.killpg(p.pid, signal.SIGKILL)  # mpirun and its ranks too
+    kill_session(p.pid)  # mpirun and its ranks too
     p.wait()
     return True
 

@@ -510,7 +510,10 @@ RunResult SolveRun::run() {
   warn_sound_speed();
   warn_vents_outside_mold();
   report_relaxed_start();
-  remove_stale_temporaries();
+  // Rank 0 clears what a killed run left; the others wait for it (a reduction), so that no
+  // rank's fresh temporary is taken for a stale one.
+  if (root()) remove_stale_temporaries();
+  ranks().sum(0.0);
   if (options_.resume) resume_from_checkpoint(); else start_fresh();
   log_ << state_.log;
   const std::string chosen =

@@ -133,10 +133,13 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
   return normalised(shepard_sums(kernel, point, fluid, wrap_grid, scratch, cell));
 }
 
-/// The unnormalised sums of the ghosts whose neighbourhood spans ranks: `slot[a]` >= 0 places
-/// ghost a's sums at sums[kShepardWidth * slot[a]] (weight, p, rho, v); -1 = finished here.
+/// Several ranks: the unnormalised sums of the ghosts whose neighbourhood spans ranks:
+/// `slot[a]` >= 0 places ghost a's sums at sums[kShepardWidth * slot[a]] (weight, p, rho, v);
+/// -1 = finished here. `unread[a]`: neither this rank's fluid reads ghost a nor does its
+/// fluid add to a's sum: set dry without one.
 constexpr size_t kShepardWidth = 6;
 struct DeferredGhosts {
+  std::vector<std::uint8_t> unread;
   std::vector<std::int32_t> slot;
   std::vector<std::uint32_t> ghosts;  ///< the ghost of each slot
   std::vector<double> sums;
@@ -254,7 +257,8 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
   if (cells && cells->detecting_point.size() != g.size()) cells = nullptr;
   for (size_t a = begin; a < end; ++a) {
     const int c = cells ? cells->detecting_point[a] : fluid.grid->cell_of(g.detecting_point[a]);
-    if (fluid.grid->stencil_may_hold_particles_at(c)) near.push_back(static_cast<std::uint32_t>(a));
+    if (deferred && deferred->unread[a]) set_ghost_dry(g, a, eos);
+    else if (fluid.grid->stencil_may_hold_particles_at(c)) near.push_back(static_cast<std::uint32_t>(a));
     else if (slot_of(a) < 0) set_ghost_dry(g, a, eos);
   }
   // 2. Shepard sums for the listed ghosts, in small dynamic chunks.

@@ -48,6 +48,8 @@ class RankExchange {
   /// Whether all the fluid within the support of `a` and of `b` lies in one subdomain (so that
   /// a Shepard sum at a, read by fluid near b, is complete on that rank).
   virtual bool sums_are_local(const Vec3& a, const Vec3& b) const = 0;
+  /// Whether a particle within the kernel support of `x` may be this rank's own.
+  virtual bool within_reach(const Vec3& x) const = 0;
   /// Counts the decompositions: a Stepper redoes what depends on them when it changes.
   virtual std::uint64_t decomposition() const = 0;
   virtual double min(double local) const = 0;
@@ -76,6 +78,7 @@ class SingleRank final : public RankExchange {
   void migrate(Domain&) override {}
   bool owns(const Vec3&) const override { return true; }
   bool sums_are_local(const Vec3&, const Vec3&) const override { return true; }
+  bool within_reach(const Vec3&) const override { return true; }
   std::uint64_t decomposition() const override { return 0; }
   double min(double local) const override { return local; }
   double max(double local) const override { return local; }

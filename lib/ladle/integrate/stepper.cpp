@@ -349,9 +349,12 @@ void PhasedStepper<Kernel, D, Periodic>::defer_shared_ghosts(const Domain& dm) {
   const GhostParticles& g = dm.ghosts;
   DeferredGhosts& d = deferred_ghosts_;
   d.slot.assign(g.size(), -1);
+  d.unread.assign(g.size(), 0);
   d.ghosts.clear();
   for (size_t a = 0; a < g.size(); ++a) {
-    if (ranks_.sums_are_local(g.detecting_point[a], g.x[a])) continue;
+    const bool shared = !ranks_.sums_are_local(g.detecting_point[a], g.x[a]);
+    d.unread[a] = !ranks_.within_reach(g.x[a]) && !(shared && ranks_.within_reach(g.detecting_point[a]));
+    if (!shared) continue;
     d.slot[a] = std::int32_t(d.ghosts.size());
     d.ghosts.push_back(std::uint32_t(a));
   }

@@ -24,7 +24,7 @@ void check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI call failed: ") + what);
 }
 
-struct Box {
+struct RankBox {
   Vec3 lo = Vec3::Constant(-kFar), hi = Vec3::Constant(kFar);
   bool contains(const Vec3& x, int dim) const {
     for (int a = 0; a < dim; ++a)
@@ -121,9 +121,10 @@ void zoltan_geometry(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR l
   *ierr = ZOLTAN_OK;
 }
 
-/// A ghost's Shepard sum costs about a third of a fluid particle's step (docs/performance.md:
-/// the ghost phase against the rates in the 3D benchmark).
+/// A wet ghost's Shepard sum costs about a third of a fluid particle's step (docs/performance.md:
+/// the ghost phase against the rates in the 3D benchmark); a dry one, a lookup.
 constexpr float kGhostWork = 0.3f;
+constexpr float kDryGhostWork = 0.01f;
 
 }  // namespace
 
@@ -161,7 +162,7 @@ struct MpiExchange::Impl {
   BalanceBy balance = BalanceBy::StepTime;
   double threshold = 0.1;
   int interval = 100;
-  std::vector<Box> boxes;
+  std::vector<RankBox> boxes;
   std::uint64_t version = 0;
   int steps_since_check = 0;
   // Work since the last comparison: the wall time between migrations, and the part of it
@@ -169,6 +170,7 @@ struct MpiExchange::Impl {
   double step_clock = -1, wall_since = 0, waiting_since = 0;
   // Statistics for run_summary.json.
   double halo_s = 0, migrate_s = 0, reduce_s = 0;
+  mutable double gather_s = 0;  // snapshots and leaks to rank 0
   long long halo_copies = 0, owned_steps = 0;
   int decompositions = 0;
   mutable double reduce_clock = 0;
@@ -205,7 +207,7 @@ struct MpiExchange::Impl {
   }
 
   /// Bisects the objects (this rank's share of the fluid and ghosts, weighted) into boxes.
-  void bisect(const Domain& dm, const std::vector<std::uint8_t>* mine, float fluid_weight, float ghost_weight) {
+  void bisect(const Domain& dm, const std::vector<std::uint8_t>* mine, float fluid_weight, float wet_ghost_weight) {
     ZoltanObjects o;
     o.dim = dim;
     const FluidParticles& f = dm.fluid;
@@ -214,11 +216,16 @@ struct MpiExchange::Impl {
       o.x.insert(o.x.end(), {f.x[i][0], f.x[i][1], f.x[i][2]});
       o.w.push_back(fluid_weight);
     }
-    // The ghosts are on every rank: each adds its share (every size-th) once.
+    // The ghosts are on every rank. A wet one costs its Shepard sum: the rank that owns its
+    // detecting point adds it with `wet_ghost_weight`. Every ghost, wet or dry, adds a little
+    // (each rank every size-th), so that an empty mold is shared by its surface.
     const GhostParticles& g = dm.ghosts;
-    for (size_t a = size_t(rank); a < g.size(); a += size_t(size)) {
+    for (size_t a = 0; a < g.size(); ++a) {
+      const bool wet = wet_ghost_weight > 0 && g.active[a] && owner(g.detecting_point[a]) == rank;
+      const bool share = a % size_t(size) == size_t(rank);
+      if (!wet && !share) continue;
       o.x.insert(o.x.end(), {g.x[a][0], g.x[a][1], g.x[a][2]});
-      o.w.push_back(ghost_weight);
+      o.w.push_back((wet ? wet_ghost_weight : 0.0f) + (share ? kDryGhostWork : 0.0f));
     }
     Zoltan_Struct* zz = Zoltan_Create(comm);
     Zoltan_Set_Param(zz, "DEBUG_LEVEL", "0");
@@ -244,7 +251,7 @@ struct MpiExchange::Impl {
       Zoltan_Destroy(&zz);
       throw std::runtime_error("Zoltan's recursive coordinate bisection failed (code " + std::to_string(rc) + ")");
     }
-    boxes.assign(size_t(size), Box{});
+    boxes.assign(size_t(size), RankBox{});
     for (int q = 0; q < size; ++q) {
       int nd = 0;
       double lo[3], hi[3];
@@ -282,7 +289,9 @@ struct MpiExchange::Impl {
     if (++steps_since_check < interval) return;
     steps_since_check = 0;
     const double work_time = std::max(wall_since - waiting_since, 1e-12);
-    const double count = double(dm.fluid.size()) + kGhostWork * double(dm.ghosts.size()) / size;
+    double wet = 0;
+    for (size_t a = 0; a < dm.ghosts.size(); ++a) wet += dm.ghosts.active[a] && owner(dm.ghosts.detecting_point[a]) == rank;
+    const double count = double(dm.fluid.size()) + kGhostWork * wet + kDryGhostWork * double(dm.ghosts.size()) / size;
     const double mine = balance == BalanceBy::StepTime ? work_time : count;
     const double rate = work_time / std::max(count, 1.0);  // s per unit of counted work here
     double local[2] = {mine, rate}, largest[2], total[2];
@@ -309,7 +318,7 @@ MpiExchange::MpiExchange(const SolverSettings& s) : impl_(std::make_unique<Impl>
   m.balance = s.balance;
   m.threshold = s.rebalance_threshold;
   m.interval = s.rebalance_interval;
-  m.boxes.assign(size_t(m.size), Box{});
+  m.boxes.assign(size_t(m.size), RankBox{});
 }
 
 MpiExchange::~MpiExchange() {
@@ -325,8 +334,13 @@ bool MpiExchange::sums_are_local(const Vec3& a, const Vec3& b) const {
   const Impl& m = *impl_;
   const double s2 = m.support * m.support;
   int near = 0;
-  for (const Box& box : m.boxes) near += box.distance2(a, m.dim) < s2 || box.distance2(b, m.dim) < s2;
+  for (const RankBox& box : m.boxes) near += box.distance2(a, m.dim) < s2 || box.distance2(b, m.dim) < s2;
   return near <= 1;
+}
+
+bool MpiExchange::within_reach(const Vec3& x) const {
+  const Impl& m = *impl_;
+  return m.boxes[size_t(m.rank)].distance2(x, m.dim) < m.support * m.support;
 }
 
 /// Every rank built the whole Domain from the mesh: each adds every size-th fluid particle to
@@ -336,7 +350,7 @@ void MpiExchange::start(Domain& dm) {
   FluidParticles& f = dm.fluid;
   std::vector<std::uint8_t> share(f.size(), 0);
   for (size_t i = size_t(m.rank); i < f.size(); i += size_t(m.size)) share[i] = 1;
-  m.bisect(dm, &share, 1.0f, kGhostWork);
+  m.bisect(dm, &share, 1.0f, 0.0f);  // the ghosts are not wet yet
   std::vector<std::uint8_t> keep(f.size());
   for (size_t i = 0; i < f.size(); ++i) keep[i] = m.owner(f.x[i]) == m.rank;
   keep_only(f, keep);
@@ -424,11 +438,11 @@ void MpiExchange::gather_all(std::vector<Vec3>& points, std::vector<Real>& value
   MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, m.comm);
   for (int q = 1; q < m.size; ++q) displ[size_t(q)] = displ[size_t(q) - 1] + counts[size_t(q) - 1];
   const int total = displ.back() + counts.back();
-  std::vector<Real> all_values(size_t(total));
+  std::vector<Real> all_values(static_cast<size_t>(total));
   MPI_Allgatherv(values.data(), n, MPI_DOUBLE, all_values.data(), counts.data(), displ.data(), MPI_DOUBLE, m.comm);
   for (auto* v : {&counts, &displ})
     for (int& c : *v) c *= 3;
-  std::vector<Vec3> all_points(size_t(total));
+  std::vector<Vec3> all_points(static_cast<size_t>(total));
   MPI_Allgatherv(points.data()->data(), 3 * n, MPI_DOUBLE, all_points.data()->data(), counts.data(), displ.data(),
                  MPI_DOUBLE, m.comm);
   points.swap(all_points);
@@ -439,6 +453,7 @@ void MpiExchange::gather_all(std::vector<Vec3>& points, std::vector<Real>& value
 
 PointCloud MpiExchange::gather_to_root(const PointCloud& local) const {
   const Impl& m = *impl_;
+  const double t0 = MPI_Wtime();
   const int n = int(local.points.size());
   std::vector<int> counts(size_t(m.size)), displ(size_t(m.size), 0);
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, m.comm);
@@ -466,32 +481,34 @@ PointCloud MpiExchange::gather_to_root(const PointCloud& local) const {
     PointField& into = out.add_field(field.name, field.components, field.integer);
     into.values.swap(values);
   }
+  m.gather_s += MPI_Wtime() - t0;
   return out;
 }
 
 std::vector<std::pair<std::string, double>> MpiExchange::summary() const {
   const Impl& m = *impl_;
-  double seconds[3] = {m.halo_s, m.migrate_s, m.reduce_s}, slowest[3];
-  MPI_Allreduce(seconds, slowest, 3, MPI_DOUBLE, MPI_MAX, m.comm);
+  double seconds[4] = {m.halo_s, m.migrate_s, m.reduce_s, m.gather_s}, slowest[4];
+  MPI_Allreduce(seconds, slowest, 4, MPI_DOUBLE, MPI_MAX, m.comm);
   double counts[2] = {double(m.halo_copies), double(m.owned_steps)}, totals[2];
   MPI_Allreduce(counts, totals, 2, MPI_DOUBLE, MPI_SUM, m.comm);
   return {{"ranks", double(m.size)},
           {"halo_seconds", slowest[0]},
           {"migrate_seconds", slowest[1]},
           {"reduce_seconds", slowest[2]},
+          {"gather_seconds", slowest[3]},
           {"halo_copies_per_own_particle", totals[1] > 0 ? totals[0] / totals[1] : 0.0},
           {"decompositions", double(m.decompositions)}};
 }
 
 std::pair<Vec3, Vec3> MpiExchange::box(int q) const {
-  const Box& b = impl_->boxes.at(size_t(q));
+  const RankBox& b = impl_->boxes.at(size_t(q));
   return {b.lo, b.hi};
 }
 
 void MpiExchange::write_state(StateWriter& out) const {
   const Impl& m = *impl_;
   out.put<std::int32_t>(m.size);
-  for (const Box& b : m.boxes)
+  for (const RankBox& b : m.boxes)
     for (int a = 0; a < 3; ++a) {
       out.put(b.lo[a]);
       out.put(b.hi[a]);
@@ -506,7 +523,7 @@ void MpiExchange::read_state(StateReader& in) {
   const int written = in.get<std::int32_t>();
   if (written != m.size)
     throw StateFileError("written by " + std::to_string(written) + " ranks, resumed on " + std::to_string(m.size));
-  for (Box& b : m.boxes)
+  for (RankBox& b : m.boxes)
     for (int a = 0; a < 3; ++a) {
       b.lo[a] = in.get<double>();
       b.hi[a] = in.get<double>();

@@ -63,6 +63,7 @@ class MpiExchange final : public RankExchange {
   void migrate(Domain& domain) override;
   bool owns(const Vec3& x) const override;
   bool sums_are_local(const Vec3& a, const Vec3& b) const override;
+  bool within_reach(const Vec3& x) const override;
   std::uint64_t decomposition() const override;
   double min(double local) const override;
   double max(double local) const override;
