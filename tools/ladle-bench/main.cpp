@@ -8,6 +8,8 @@
 //                               # --pair-precision double|mixed the rate loop's pair terms
 //                               # (default: the solver's), --threads 1|2 one thread count only
 //                               # (to run two binaries side by side, one on each core)
+//   mpirun -n 2 ladle-bench --mpi 3d-1.30   # an MPI build: the case on the ranks, one thread
+//                               # each unless OMP_NUM_THREADS says otherwise (scripts/bench-mpi)
 //
 // The figures are printed; nothing fails on time.
 #include <omp.h>
@@ -24,6 +26,9 @@
 #include "ladle/integrate/simulation.hpp"
 #include "ladle/neighbors/cell_grid.hpp"
 #include "support/box_case.hpp"
+#ifdef LADLE_MPI
+#include "ladle/parallel/mpi_exchange.hpp"
+#endif
 
 using namespace ladle;
 
@@ -234,6 +239,37 @@ void run_case(const BenchCase& c, int steps_override, int repeat, PairPrecision 
   if (thread_counts.size() == 2) std::printf("speed-up 2 threads / 1: %.2f (medians)\n", rate[2] / rate[1]);
 }
 
+#ifdef LADLE_MPI
+/// The case on MPI ranks: `steps` timed steps after an untimed first, the slowest rank's wall
+/// time, the global particle counts, rank 0's phases and the exchange's figures.
+int run_on_ranks(const BenchCase& c, int steps_override, PairPrecision precision, int argc, char** argv) {
+  MpiSession mpi(argc, argv);
+  const int steps = steps_override > 0 ? steps_override : c.steps;
+  Built b = build_case(c, precision);
+  MpiExchange ranks(b.settings);
+  Simulation sim(b.settings, b.mesh, &b.cavity, StartFrom::Mesh, &ranks);
+  sim.step();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) sim.step();
+  const double wall = ranks.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const double fluid = ranks.sum(double(sim.fluid().size()));
+  const double total = fluid + double(sim.ghosts().size() + sim.walls().size());
+  const auto summary = ranks.summary();
+  if (mpi.rank() != 0) return 0;
+  const auto& ph = sim.phase_times();
+  std::printf("\n== %s on %d MPI ranks, %d thread(s) each, %d steps ==\n", c.name.c_str(), mpi.ranks(),
+              omp_get_max_threads(), steps);
+  std::printf("%.3f s wall (the slowest rank); %.4g particle-steps/s (fluid only %.4g); rank 0's phases s: predict "
+              "%.2f sort %.2f ghosts %.2f rates %.2f integrate %.2f inlet %.2f\n",
+              wall, total * steps / wall, fluid * steps / wall, ph.predict, ph.sort, ph.ghosts, ph.rates, ph.integrate,
+              ph.inlet);
+  std::string line;
+  for (const auto& [key, value] : summary) line += (line.empty() ? "" : ", ") + key + " " + std::to_string(value);
+  std::printf("exchange (whole run, first step included): %s\n", line.c_str());
+  return 0;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -247,7 +283,12 @@ int main(int argc, char** argv) {
   int steps = 0, repeat = 5;
   PairPrecision precision = SolverSettings{}.pair_precision;
   std::vector<int> thread_counts = {1, 2};
+  bool on_ranks = false;
   for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--mpi")) {
+      on_ranks = true;
+      continue;
+    }
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--pair-precision") && i + 1 < argc) {
@@ -266,6 +307,17 @@ int main(int argc, char** argv) {
       thread_counts = {n};
     } else if (!std::strcmp(argv[i], "--list")) { for (auto& c : cases) std::printf("%s\n", c.name.c_str()); return 0; }
     else wanted.emplace_back(argv[i]);
+  }
+  if (on_ranks) {
+#ifdef LADLE_MPI
+    for (const auto& c : cases)
+      if (wanted.size() == 1 && wanted[0] == c.name) return run_on_ranks(c, steps, precision, argc, argv);
+    std::fprintf(stderr, "ladle-bench: --mpi takes one case name (--list)\n");
+    return 2;
+#else
+    std::fprintf(stderr, "ladle-bench: --mpi needs an MPI build (-DLADLE_MPI=ON)\n");
+    return 2;
+#endif
   }
   std::printf("ladle-bench: particle-steps/s count fluid + ghost + wall particles (DualSPHysics counts fluid + boundary)\n");
   for (const auto& c : cases) {
