@@ -179,6 +179,17 @@ struct MpiExchange::Impl {
   std::vector<double> sendbuf, recvbuf;
   std::vector<int> scount, rcount, sdispl, rdispl;
 
+  /// One value reduced over the ranks; the time counts as waiting (the slowest rank sets it).
+  double reduce(double local, MPI_Op op) {
+    const double t0 = MPI_Wtime();
+    double out = local;
+    check(MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, op, comm), "MPI_Allreduce");
+    const double spent = MPI_Wtime() - t0;
+    reduce_s += spent;
+    waiting_since += spent;
+    return out;
+  }
+
   int owner(const Vec3& x) const {
     for (int q = 0; q < size; ++q)
       if (boxes[size_t(q)].contains(x, dim)) return q;
@@ -396,30 +407,9 @@ void MpiExchange::migrate(Domain& dm) {
   m.migrate_s += m.step_clock - t0;
 }
 
-double MpiExchange::min(double local) const {
-  const double t0 = MPI_Wtime();
-  double out = local;
-  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MIN, impl_->comm);
-  impl_->reduce_s += MPI_Wtime() - t0;
-  impl_->waiting_since += MPI_Wtime() - t0;
-  return out;
-}
-double MpiExchange::max(double local) const {
-  const double t0 = MPI_Wtime();
-  double out = local;
-  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, impl_->comm);
-  impl_->reduce_s += MPI_Wtime() - t0;
-  impl_->waiting_since += MPI_Wtime() - t0;
-  return out;
-}
-double MpiExchange::sum(double local) const {
-  const double t0 = MPI_Wtime();
-  double out = local;
-  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_SUM, impl_->comm);
-  impl_->reduce_s += MPI_Wtime() - t0;
-  impl_->waiting_since += MPI_Wtime() - t0;
-  return out;
-}
+double MpiExchange::min(double local) const { return impl_->reduce(local, MPI_MIN); }
+double MpiExchange::max(double local) const { return impl_->reduce(local, MPI_MAX); }
+double MpiExchange::sum(double local) const { return impl_->reduce(local, MPI_SUM); }
 
 void MpiExchange::sum_in_place(std::vector<double>& values) const {
   const double t0 = MPI_Wtime();
