@@ -12,7 +12,9 @@
    0.035 s, the same leaks and injected volume, and the same large pores at the stop, each
    within 20 % of its area (the fill's own spread after the impact; see below).
 3. Failures reach every rank: a case that one rank cannot run ends all of them with exit code
-   2 and one line (no hang), and a checkpoint written by 2 ranks is refused on 4 with one line.
+   2 and one line (no hang).
+4. A checkpoint resumed on another number of ranks (2 on 4, 4 on one, one on 2) goes on as
+   the uninterrupted run: positions within 1e-9 m of it 250 steps later.
 """
 import csv
 import json
@@ -173,13 +175,20 @@ def failures(c, source_dir, work):
     print(f"check_mpi: missing mesh on 2 ranks: exit {p.returncode}: {lines}")
     if p.returncode != 2 or len(lines) != 1:
         c.problems.append(f"missing mesh on 2 ranks: exit {p.returncode}, stderr {lines}")
-    # A checkpoint of 2 ranks resumed on 4: refused with one line.
-    case = os.path.join(work, "dam3d-2.toml")
-    p = c.run(case, 4, "--resume", check=False)
-    lines = [l for l in p.stderr.splitlines() if l.strip()]
-    print(f"check_mpi: resume of a 2-rank run on 4 ranks: exit {p.returncode}: {lines[-1] if lines else ''}")
-    if p.returncode != 2 or len(lines) != 1 or "by 4 ranks" not in lines[0]:
-        c.problems.append(f"resume on another rank count: exit {p.returncode}, stderr {p.stderr}")
+
+
+def other_rank_counts(c, source_dir, work):
+    """The 3D dam break's checkpoints at 0.02 s, resumed on another number of ranks to 0.03 s:
+    2 ranks' on 4, 4 ranks' on one (no mpirun), one rank's on 2; against the plain run to 0.03 s."""
+    case = make_case(source_dir, work, "validation/dam-break-3d.toml", "dam3d-long",
+                     {"end_time": "0.03", "output_interval": "0.02"})
+    shutil.copytree(os.path.join(work, "dam3d-plain", "mesh"), os.path.join(work, "dam3d-long", "mesh"))
+    c.run(case, None)
+    ref = os.path.join(work, "dam3d-long", "run", "particles_000002.vtp")
+    for written, resumed, name in ((2, 4, "dam3d-2"), (4, None, "dam3d-4"), (None, 2, "dam3d-plain")):
+        p = c.run(os.path.join(work, name + ".toml"), resumed, "--resume", "--end-time", "0.03")
+        c.compare(f"3D dam break, checkpoint of {written or 1} rank(s) resumed on {resumed or 1}", ref,
+                  os.path.join(work, name, "run", "particles_000002.vtp"))
 
 
 def main():
@@ -190,6 +199,7 @@ def main():
         dam_break(c, source_dir, work)
         seed_fill(c, source_dir, work)
         failures(c, source_dir, work)
+        other_rank_counts(c, source_dir, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     for p in c.problems:

@@ -9,7 +9,9 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <map>
 #include <optional>
+#include <regex>
 #include <sstream>
 
 #include "ladle/core/atomic_file.hpp"
@@ -174,6 +176,7 @@ class SolveRun {
   double fluid_count() const { return ranks().sum(double(sim_->fluid().size())); }
   PointCloud snapshot() const;
   bool try_checkpoint(const std::filesystem::path& path);
+  bool resume_from_other_ranks();
 
   CaseConfig config_;  ///< as read, with the sound speed resolved
   bool sound_speed_auto_ = false;
@@ -317,6 +320,7 @@ void SolveRun::resume_from_checkpoint() {
   const auto existing = list_checkpoints(run_dir_, ranks());
   const std::string none = "no checkpoint to resume from";
   if (ranks().max(existing.empty() ? 1.0 : 0.0) > 0) {
+    if (resume_from_other_ranks()) return;
     const std::string others = ranks().ranks() > 1 ? " by " + std::to_string(ranks().ranks()) + " ranks" : "";
     throw InputError(run_dir_.string(), "--resume", none + " (none written" + others + " yet)");
   }
@@ -340,6 +344,69 @@ void SolveRun::resume_from_checkpoint() {
     }
     below = step;
   }
+}
+
+// A checkpoint written by another number of ranks (one file, or one part a rank): the newest
+// step whose parts are all there. Every rank reads every part, keeps the whole fluid, and a new
+// decomposition shares it out; the air, gates and clock are the same in every part. Not bit for
+// bit the run that wrote it: the sums meet their terms in another order.
+bool SolveRun::resume_from_other_ranks() {
+  std::map<std::pair<long long, int>, std::map<int, std::filesystem::path>> sets;  // (step, ranks) -> parts
+  static const std::regex name(R"(checkpoint_(\d{12})(\.rank(\d+)-of-(\d+))?\.state)");
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(run_dir_, ec)) {
+    std::smatch m;
+    const std::string n = e.path().filename().string();
+    if (!std::regex_match(n, m, name)) continue;
+    const int of = m[2].matched ? std::stoi(m[4].str()) : 1, part = m[2].matched ? std::stoi(m[3].str()) : 0;
+    if (of != ranks().ranks() && part < of) sets[{std::stoll(m[1].str()), of}][part] = e.path();
+  }
+  for (auto it = sets.rbegin(); it != sets.rend(); ++it) {
+    const auto [step, of] = it->first;
+    if (int(it->second.size()) != of) continue;  // a part is missing
+    FluidParticles whole = sim_->fluid();
+    whole.resize(0);
+    std::vector<Leak> leaks;
+    std::int64_t contacts = 0;
+    Real deepest = 0;
+    for (const auto& [part, path] : it->second) {
+      try {
+        StateReader in = read_state_file(path);
+        if (in.get<std::uint64_t>() != fingerprint_) throw StateFileError("written for other case settings");
+        sim_->read_state(in, of);
+        state_.read(in);
+        if (!in.at_end()) throw StateFileError("unexpected bytes after the state");
+      } catch (const StateFileError& e) {
+        throw InputError(path.string(), "--resume", e.what());
+      }
+      const FluidParticles& f = sim_->fluid();
+      for (size_t i = 0; i < f.size(); ++i) {
+        const size_t k = whole.push(f.x[i], f.v[i], f.rho[i], f.m[i], f.id[i]);
+        whole.v_half[k] = f.v_half[i];
+        whole.a[k] = f.a[i];
+        whole.rho_half[k] = f.rho_half[i];
+        whole.drho[k] = f.drho[i];
+        whole.p[k] = f.p[i];
+      }
+      leaks.insert(leaks.end(), sim_->leaks().begin(), sim_->leaks().end());
+      contacts += sim_->wall_contacts();
+      deepest = std::max(deepest, sim_->max_wall_penetration());
+    }
+    Domain& dm = sim_->domain();
+    dm.fluid = std::move(whole);
+    // The counts are summed over the ranks: rank 0 carries them all.
+    dm.leaks = root() ? leaks : std::vector<Leak>{};
+    dm.wall_contacts = root() ? contacts : 0;
+    dm.max_wall_penetration = deepest;
+    sim_->redistribute();
+    if (!quiet_)
+      std::fprintf(stderr,
+                   "ladle-solve: resuming from the checkpoint of %d rank%s at step %lld (t = %.6g s) on %d: it goes on "
+                   "as that run would to rounding, not bit for bit\n",
+                   of, of > 1 ? "s" : "", step, sim_->time(), ranks().ranks());
+    return true;
+  }
+  return false;
 }
 
 void SolveRun::start_fresh() {

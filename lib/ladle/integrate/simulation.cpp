@@ -48,12 +48,13 @@ void Simulation::write_state(StateWriter& out) const {
   ranks_.write_state(out);
 }
 
-void Simulation::read_state(StateReader& in) {
+void Simulation::read_state(StateReader& in, int written_by) {
   domain_.read_state(in);
   if (in.get<std::uint8_t>() != std::uint8_t(air_.has_value()))
     throw StateFileError("written with another [air] model");
   if (air_) air_->read_state(in);
-  ranks_.read_state(in);
+  if (written_by == 0 || written_by == ranks_.ranks()) ranks_.read_state(in);
+  else if (written_by > 1) in.get_string();  // another decomposition's block
 }
 
 }  // namespace ladle

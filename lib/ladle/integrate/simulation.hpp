@@ -73,7 +73,12 @@ class Simulation {
   /// The domain's state, then the air model's (air/air_model.hpp), then the decomposition's
   /// (nothing on one rank).
   void write_state(StateWriter& out) const;
-  void read_state(StateReader& in);
+  /// `written_by`: the number of ranks that wrote it (0 = this run's); on another number the
+  /// decomposition's block is stepped over, and redistribute() must follow.
+  void read_state(StateReader& in, int written_by = 0);
+  /// A new decomposition of the Domain's fluid, which every rank holds whole (after reading
+  /// every part of a checkpoint written by another number of ranks).
+  void redistribute() { ranks_.start(domain_); }
   /// The air model; null with [air] model = "none" or without a cavity image.
   const AirModel* air() const { return air_ ? &*air_ : nullptr; }
   AirModel* air() { return air_ ? &*air_ : nullptr; }

@@ -497,7 +497,8 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
   if (dt_cap < dt) { dt = dt_cap; limit = TimeStepLimit::Output; }
   dm.dt = ranks_.min(dt);
   dm.limit = limit;
-  if (dm.dt < s_.min_time_step && limit != TimeStepLimit::Output) {
+  // Global: below the guard's step and not cut short by an output time (the same on every rank).
+  if (dm.dt < s_.min_time_step && dm.dt < dt_cap) {
     size_t worst = 0;
     for (size_t i = 0; i < n; ++i)
       if ((!copy || !copy[i]) && f.a[i].squaredNorm() > f.a[worst].squaredNorm()) worst = i;

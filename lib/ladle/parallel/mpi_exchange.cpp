@@ -495,32 +495,38 @@ std::pair<Vec3, Vec3> MpiExchange::box(int q) const {
   return {b.lo, b.hi};
 }
 
+// The decomposition as one block (a string), so that a reader on another number of ranks
+// can step over it (Simulation::read_state).
 void MpiExchange::write_state(StateWriter& out) const {
   const Impl& m = *impl_;
-  out.put<std::int32_t>(m.size);
+  StateWriter block;
+  block.put<std::int32_t>(m.size);
   for (const RankBox& b : m.boxes)
     for (int a = 0; a < 3; ++a) {
-      out.put(b.lo[a]);
-      out.put(b.hi[a]);
+      block.put(b.lo[a]);
+      block.put(b.hi[a]);
     }
-  out.put<std::uint64_t>(m.version);
-  out.put<std::int32_t>(m.steps_since_check);
-  out.put<std::int32_t>(m.decompositions);
+  block.put<std::uint64_t>(m.version);
+  block.put<std::int32_t>(m.steps_since_check);
+  block.put<std::int32_t>(m.decompositions);
+  out.put_string(block.bytes());
 }
 
 void MpiExchange::read_state(StateReader& in) {
   Impl& m = *impl_;
-  const int written = in.get<std::int32_t>();
+  StateReader block(in.get_string());
+  const int written = block.get<std::int32_t>();
   if (written != m.size)
     throw StateFileError("written by " + std::to_string(written) + " ranks, resumed on " + std::to_string(m.size));
   for (RankBox& b : m.boxes)
     for (int a = 0; a < 3; ++a) {
-      b.lo[a] = in.get<double>();
-      b.hi[a] = in.get<double>();
+      b.lo[a] = block.get<double>();
+      b.hi[a] = block.get<double>();
     }
-  m.version = in.get<std::uint64_t>();
-  m.steps_since_check = in.get<std::int32_t>();
-  m.decompositions = in.get<std::int32_t>();
+  m.version = block.get<std::uint64_t>();
+  m.steps_since_check = block.get<std::int32_t>();
+  m.decompositions = block.get<std::int32_t>();
+  if (!block.at_end()) throw StateFileError("unexpected bytes in the decomposition");
 }
 
 }  // namespace ladle
