@@ -100,14 +100,11 @@ int zoltan_count(void* data, int* ierr) {
 }
 void zoltan_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int wdim, float* w, int* ierr) {
   auto* o = static_cast<ZoltanObjects*>(data);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   for (size_t k = 0; k < o->w.size(); ++k) {
     gids[k] = ZOLTAN_ID_TYPE(k);  // global ids are not used: only the cuts are kept
     lids[k] = ZOLTAN_ID_TYPE(k);
     if (wdim > 0) w[k] = o->w[k];
   }
-  (void)rank;
   *ierr = ZOLTAN_OK;
 }
 int zoltan_dim(void* data, int* ierr) {
