@@ -177,6 +177,44 @@ TEST(Report, CompareRanksAtTheLastFillFractionEveryRunReaches) {
   EXPECT_NE(html.find("never reaches it"), std::string::npos);
 }
 
+// Hot metal (issue 20): a misrun makes scrap, so it ranks below any run without one; then a cold
+// shut, a seam, ranks below entrapped air. Cold shuts count up to the compared snapshot.
+TEST(Report, CompareRanksMisrunsThenColdShutsBeforeTheAir) {
+  const fs::path base = fs::path(testing::TempDir()) / "ladle_analysis_compare_hot";
+  fs::remove_all(base);
+  std::vector<RunAnalysis> runs;
+  for (const char* name : {"misrun", "cold", "warm"}) {
+    runs.push_back(synthetic_run(base / name / "post", 0.3));
+    runs.back().case_name = name;
+    runs.back().hot_metal = true;
+  }
+  Misrun m;
+  m.cells = 4;
+  m.volume = 4 * runs[0].mask.cell_volume();
+  runs[0].misruns.push_back(m);
+  ColdShut early, late;
+  early.cold = late.cold = true;
+  early.time = 0.1;
+  late.time = 1e3;  // after every snapshot: not counted at the fraction, counted at the end
+  runs[1].meetings = {early, late};
+  runs[2].meetings = {late};
+  const Comparison c = compare_runs(runs, 0.0);
+  ASSERT_EQ(c.ranked(), 3u);
+  EXPECT_EQ(runs[c.entries[0].run].case_name, "warm");
+  EXPECT_EQ(runs[c.entries[1].run].case_name, "cold");
+  EXPECT_EQ(runs[c.entries[2].run].case_name, "misrun");
+  EXPECT_EQ(c.entries[0].cold_shuts, 0);
+  EXPECT_EQ(c.entries[1].cold_shuts, 1);
+  EXPECT_EQ(c.entries[2].misruns, 1);
+  const std::string csv = compare_csv(runs, c);
+  EXPECT_NE(csv.find(",misruns,misrun_volume_si,cold_shuts,cold_shuts_at_fill\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,0,1,0\n"), std::string::npos) << csv;  // warm: a cold shut only after the fraction
+  EXPECT_NE(csv.find(",0,0,2,1\n"), std::string::npos) << csv;
+  const std::string html = render_compare_html(runs, c);
+  EXPECT_NE(html.find("<th>misruns at the end</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>cold shuts there</th>"), std::string::npos);
+}
+
 TEST(Report, CompareSaysWhereRunsAreNotComparable) {
   const fs::path base = fs::path(testing::TempDir()) / "ladle_analysis_compare_unlike";
   fs::remove_all(base);

@@ -56,8 +56,11 @@ size_t nearest_snapshot(const std::vector<std::pair<double, std::filesystem::pat
   return best;
 }
 
-/// post/pictures/particles_{speed,pressure}_t<time>.png of the snapshots nearest the asked times:
-/// rendered (discs or balls of the particles' size) when `display` is there, else the plain ones.
+/// post/pictures/particles_{speed,pressure}_t<time>.png of the snapshots nearest the asked times,
+/// and particles_temperature_t<time>.png where the snapshots carry temperatures: rendered (discs
+/// or balls of the particles' size) when `display` is there, else the plain ones. The temperature
+/// has one scale for every picture and run of a metal, from its solidus to 100 K over its
+/// liquidus (or to the hottest pour or start), so that a warm and a cold pour read alike.
 void write_particle_pictures(const CaseConfig& config, const PostAppOptions& options, bool rendered, std::FILE* out) {
   const auto series = read_pvd(config.run_dir() / "particles.pvd");
   if (series.empty()) return;
@@ -71,11 +74,21 @@ void write_particle_pictures(const CaseConfig& config, const PostAppOptions& opt
     const auto& [time, file] = series[nearest_snapshot(series, t)];
     const PointCloud snap = read_vtp(file);
     const std::string stamp = printf_string("t%.3f", time);
-    for (auto field : {analysis::ParticleField::Speed, analysis::ParticleField::Pressure}) {
-      const bool speed = field == analysis::ParticleField::Speed;
-      const std::string name = std::string("particles_") + (speed ? "speed_" : "pressure_") + stamp + ".png";
+    std::vector<analysis::ParticleField> fields = {analysis::ParticleField::Speed, analysis::ParticleField::Pressure};
+    if (snap.find("temperature")) fields.push_back(analysis::ParticleField::Temperature);
+    for (auto field : fields) {
+      const bool speed = field == analysis::ParticleField::Speed, hot = field == analysis::ParticleField::Temperature;
+      const std::string name =
+          std::string("particles_") + (speed ? "speed_" : hot ? "temperature_" : "pressure_") + stamp + ".png";
       analysis::ParticlePictureOptions po;
       po.field = field;
+      if (hot) {
+        const ThermalSettings& th = config.thermal;
+        double hottest = std::max(th.pour_temperature, th.initial_temperature);
+        for (const auto& row : th.pour_schedule) hottest = std::max(hottest, double(row.second));
+        po.low = th.solidus - 273.15;
+        po.high = std::max(hottest, th.liquidus + 100.0) - 273.15;
+      }
       if (!renderer) {
         po.title = "T " + stamp.substr(1) + " S";
         write_bytes_atomically(dir / name, analysis::encode_png(analysis::render_particles(mask, snap, po)));
@@ -87,7 +100,7 @@ void write_particle_pictures(const CaseConfig& config, const PostAppOptions& opt
       scene.value = values.value;
       scene.low = values.low;
       scene.high = values.high;
-      scene.value_name = speed ? "speed, m/s" : "pressure, Pa";
+      scene.value_name = speed ? "speed, m/s" : hot ? "temperature, deg C" : "pressure, Pa";
       scene.radius = 0.5 * config.dx;
       scene.title = printf_string("t = %.3f s", time);
       const render::Frame frame = render::cavity_frame(mask, render::picture_side(mask), picture_up(config));
@@ -195,8 +208,8 @@ int run_compare_app(const std::vector<std::filesystem::path>& case_files, const 
   write_text_atomically(output_dir / "compare.html", analysis::render_compare_html(runs, comparison));
   if (!options.quiet) {
     std::fprintf(out,
-                 "ladle-post: %zu of %zu runs ranked at fill fraction %.4f (%s): entrapped air there, then the time "
-                 "to get there, then gate-velocity excess\n",
+                 "ladle-post: %zu of %zu runs ranked at fill fraction %.4f (%s): misruns at the end, then cold-shut "
+                 "candidates there, then entrapped air there, then the time to get there, then gate-velocity excess\n",
                  comparison.ranked(), runs.size(), comparison.fill_fraction,
                  comparison.named ? "--at-fill" : "the last that every run reaches");
     const double vs = runs[0].dimension == 2 ? 1e6 : 1e9;
@@ -204,13 +217,17 @@ int run_compare_app(const std::vector<std::filesystem::path>& case_files, const 
     for (size_t k = 0; k < comparison.entries.size(); ++k) {
       const analysis::CompareEntry& e = comparison.entries[k];
       const auto& r = runs[e.run];
+      const std::string hot =
+          r.hot_metal ? printf_string("%d misrun(s) %.4g %s at the end; ", e.misruns, e.misrun_volume * vs, vu) : "";
       if (e.reaches)
-        std::fprintf(out, "  %zu. %-24s at t = %.4g s: %d pore(s) %.4g %s; at the end %zu pore(s) %.4g %s, fill time %s\n",
-                     k + 1, r.case_name.c_str(), e.time, e.pores, e.pore_volume * vs, vu, r.trapped().size(),
-                     r.trapped_volume() * vs, vu,
+        std::fprintf(out, "  %zu. %-24s %sat t = %.4g s: %s%d pore(s) %.4g %s; at the end %zu pore(s) %.4g %s, fill time %s\n",
+                     k + 1, r.case_name.c_str(), hot.c_str(), e.time,
+                     r.hot_metal ? printf_string("%d cold-shut candidate(s), ", e.cold_shuts).c_str() : "", e.pores,
+                     e.pore_volume * vs, vu, r.trapped().size(), r.trapped_volume() * vs, vu,
                      r.time_filled >= 0 ? (std::to_string(r.time_filled) + " s").c_str() : "not reached");
       else
-        std::fprintf(out, "  -. %-24s never reaches it (ends at %.4f)\n", r.case_name.c_str(), r.final_fill());
+        std::fprintf(out, "  -. %-24s %snever reaches it (ends at %.4f)\n", r.case_name.c_str(), hot.c_str(),
+                     r.final_fill());
     }
     for (const std::string& w : comparison.warnings) std::fprintf(out, "  not comparable: %s\n", w.c_str());
     std::fprintf(out, "  report                %s\n", (output_dir / "compare.html").string().c_str());

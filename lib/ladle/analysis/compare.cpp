@@ -30,6 +30,9 @@ CompareEntry entry_at(const RunAnalysis& r, size_t index, double fraction) {
     e.pore_volume = row.pore_volume;
     break;
   }
+  for (const ColdShut& m : r.meetings) e.cold_shuts += m.cold && (!e.reaches || m.time <= e.time) ? 1 : 0;
+  e.misruns = int(r.misruns.size());
+  e.misrun_volume = r.misrun_volume();
   return e;
 }
 
@@ -98,6 +101,8 @@ Comparison compare_runs(const std::vector<RunAnalysis>& runs, double at_fill) {
   std::stable_sort(reached.begin(), reached.end(), [&](const CompareEntry& a, const CompareEntry& b) {
     const RunAnalysis &ra = runs[a.run], &rb = runs[b.run];
     const double tol = 0.5 * std::max(ra.mask.cell_volume(), rb.mask.cell_volume());
+    if (std::abs(a.misrun_volume - b.misrun_volume) > tol) return a.misrun_volume < b.misrun_volume;
+    if (a.cold_shuts != b.cold_shuts) return a.cold_shuts < b.cold_shuts;
     if (std::abs(a.pore_volume - b.pore_volume) > tol) return a.pore_volume < b.pore_volume;
     if (a.time != b.time) return a.time < b.time;
     return ra.gate_excess() < rb.gate_excess();

@@ -4,7 +4,8 @@
 /// fill fraction, the last that every run reaches or one the user names (--at-fill), so that a
 /// run stopped early (little metal, so little air) does not rank above a longer one. Where runs
 /// are not comparable (another mold, another dx, a run that never reaches the fraction) the
-/// comparison says so.
+/// comparison says so. With hot metal, a misrun (the casting is scrap) ranks below any run
+/// without one, and cold-shut candidates (a seam) come before the air.
 #include <string>
 #include <vector>
 
@@ -19,13 +20,20 @@ struct CompareEntry {
   double time = -1;       ///< s, of that snapshot (< 0: never reached)
   int pores = 0;          ///< entrapped pores in it
   Real pore_volume = 0;   ///< entrapped air in it, m3 (2D: m2)
+  /// Hot metal: cold-shut candidates seen by that snapshot (by the run's end where it never
+  /// reaches the fraction), and the misruns at the run's end (a misrun is judged where the flow
+  /// stopped, whatever the fraction).
+  int cold_shuts = 0;
+  int misruns = 0;
+  Real misrun_volume = 0;  ///< m3 (2D: m2)
 };
 
 struct Comparison {
   double fill_fraction = 0;  ///< where the runs are compared
   bool named = false;        ///< given by the user; else the last fraction that every run reaches
-  /// The runs that reach it, best first (less entrapped air there, then sooner there, then less
-  /// gate-velocity excess), then those that do not, in the order given.
+  /// The runs that reach it, best first: less misrun volume at the end, then fewer cold-shut
+  /// candidates there, then less entrapped air there, then sooner there, then less gate-velocity
+  /// excess (volumes within half a cell count as equal); then those that do not, in the order given.
   std::vector<CompareEntry> entries;
   /// One line each: where runs are not comparable.
   std::vector<std::string> warnings;

@@ -82,14 +82,17 @@ Raster render_view(const CavityMask& mask, const PointCloud& snapshot, const std
 ParticleValues particle_values(const PointCloud& snapshot, const ParticlePictureOptions& o) {
   const std::string file = "snapshot";
   const auto& kind = snapshot.require("kind", 1, file).values;
-  const PointField& field = o.field == ParticleField::Speed ? snapshot.require("velocity", 3, file)
-                                                            : snapshot.require("pressure", 1, file);
+  const PointField& field = o.field == ParticleField::Speed      ? snapshot.require("velocity", 3, file)
+                            : o.field == ParticleField::Pressure ? snapshot.require("pressure", 1, file)
+                                                                 : snapshot.require("temperature", 1, file);
   ParticleValues out;
   for (size_t i = 0; i < snapshot.points.size(); ++i) {
     if (kind[i] != 0) continue;
     out.fluid.push_back(i);
     if (o.field == ParticleField::Pressure) {
       out.value.push_back(field.values[i]);
+    } else if (o.field == ParticleField::Temperature) {
+      out.value.push_back(field.values[i] - 273.15);  // K in the snapshot
     } else {
       const double* v = &field.values[3 * i];
       out.value.push_back(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
@@ -146,7 +149,7 @@ Raster render_particles(const CavityMask& mask, const PointCloud& snapshot, cons
     x += v.width() + gap;
   }
   char low[64], high[64];
-  const char* unit = o.field == ParticleField::Speed ? "M/S" : "PA";
+  const char* unit = o.field == ParticleField::Speed ? "M/S" : o.field == ParticleField::Pressure ? "PA" : "C";
   std::snprintf(low, sizeof low, "%.3g %s", lo, unit);
   std::snprintf(high, sizeof high, "%.3g %s", hi, unit);
   Raster bar = colour_bar(std::min(w, 320), low, high);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Pictures of a solver snapshot: fluid particles coloured by speed or pressure over the mold
+/// Pictures of a solver snapshot: fluid particles coloured by speed, pressure or (hot metal)
+/// temperature over the mold
 /// (grey) and the cavity (white), as in the seed paper's Figs. 6, 7, 9 and 10. 2D runs draw the
 /// plane; 3D runs draw two projections side by side, from above (x-y) and from the front
 /// (x-z), with the mold's silhouette and farther particles darker.
@@ -13,7 +14,7 @@
 
 namespace ladle::analysis {
 
-enum class ParticleField { Speed, Pressure };
+enum class ParticleField { Speed, Pressure, Temperature };  ///< temperature shown in °C
 
 struct ParticlePictureOptions {
   ParticleField field = ParticleField::Speed;

@@ -243,8 +243,7 @@ void write_last_to_fill(std::ostream& o, const RunAnalysis& r, const Units& vu) 
 void write_hot_metal(std::ostream& o, const RunAnalysis& r, const Units& vu) {
   if (!r.hot_metal) return;
   o << "<h2>Hot metal: fill temperature, cold shuts, misruns</h2>\n" << img(r.fill_temperature_picture);
-  size_t cold = 0;
-  for (const auto& m : r.meetings) cold += m.cold;
+  const int cold = r.cold_shuts();
   o << "<p class=\"note\">Cold-shut candidates: places where two metal fronts met with both below "
     << f("%.1f", r.cold_shut_temperature - 273.15) << " &deg;C ([post] cold_shut_temperature); " << cold << " of "
     << r.meetings.size() << " meetings. Misruns: cavity left dry behind a frozen front (at least half its metal border "
@@ -340,7 +339,8 @@ std::string compare_csv(const std::vector<RunAnalysis>& runs, const Comparison& 
   std::ostringstream o;
   o << "# ladle_format_version " << kFormatVersion << "\n";
   o << "rank,case,case_file,trapped_pores,trapped_volume_si,fill_time_s,final_fill_fraction,max_gate_speed_m_per_s,"
-       "gate_velocity_excess_m_per_s,compared_at_fill_fraction,time_at_fill_s,pores_at_fill,pore_volume_at_fill_si\n";
+       "gate_velocity_excess_m_per_s,compared_at_fill_fraction,time_at_fill_s,pores_at_fill,pore_volume_at_fill_si,"
+       "misruns,misrun_volume_si,cold_shuts,cold_shuts_at_fill\n";
   for (size_t k = 0; k < c.entries.size(); ++k) {
     const CompareEntry& e = c.entries[k];
     const auto& r = runs[e.run];
@@ -352,6 +352,8 @@ std::string compare_csv(const std::vector<RunAnalysis>& runs, const Comparison& 
     o << (e.reaches ? std::to_string(k + 1) : "") << ',' << r.case_name << ',' << r.case_file << b;
     if (e.reaches) o << f("%.6g", e.time) << ',' << e.pores << ',' << f("%.9g", e.pore_volume);
     else o << ",,";
+    o << ',' << e.misruns << ',' << f("%.9g", e.misrun_volume) << ',' << r.cold_shuts() << ',';
+    if (e.reaches) o << e.cold_shuts;
     o << '\n';
   }
   return o.str();
@@ -364,9 +366,10 @@ std::string render_compare_html(const std::vector<RunAnalysis>& runs, const Comp
   o << "<h1 id=\"title\">Run comparison (" << runs.size() << " runs)</h1>\n";
   o << "<p class=\"note\" id=\"compare-basis\">Compared at fill fraction " << f("%.4f", c.fill_fraction)
     << (c.named ? " (named with --at-fill)" : " (the last that every run reaches)")
-    << ", each run at its first snapshot there: ranked by the entrapped air there (less is better), then the time to "
-       "get there (shorter), then gate-velocity excess over the critical velocity (smaller). The columns after it are "
-       "each run's end. Format version "
+    << ", each run at its first snapshot there: ranked by the misruns' volume at the run's end (less is "
+       "better; a misrun is judged where the flow stopped), then the cold-shut candidates there (fewer), then the "
+       "entrapped air there (less), then the time to get there (shorter), then gate-velocity excess over the critical "
+       "velocity (smaller). The columns after the air there are each run's end. Format version "
     << kFormatVersion << ".</p>\n";
   if (!c.warnings.empty()) {
     o << "<ul id=\"compare-warnings\">\n";
@@ -375,8 +378,9 @@ std::string render_compare_html(const std::vector<RunAnalysis>& runs, const Comp
   }
   const int dim = runs.empty() ? 3 : runs[0].dimension;
   const Units vu = vol_units(dim);
-  o << "<table id=\"table-ranking\"><tr><th>rank</th><th class=\"l\">case</th><th>time at the fraction (s)</th>"
-       "<th>pores there</th><th>air there ("
+  o << "<table id=\"table-ranking\"><tr><th>rank</th><th class=\"l\">case</th><th>misruns at the end</th>"
+       "<th>misrun volume ("
+    << vu.name << ")</th><th>time at the fraction (s)</th><th>cold shuts there</th><th>pores there</th><th>air there ("
     << vu.name << ")</th><th>trapped pores at the end</th><th>trapped volume at the end (" << vu.name
     << ")</th><th>fill time (s)</th><th>final fill</th><th>max gate speed (m/s)</th><th>critical (m/s)</th>"
        "<th>excess (m/s)</th></tr>\n";
@@ -384,12 +388,14 @@ std::string render_compare_html(const std::vector<RunAnalysis>& runs, const Comp
     const CompareEntry& e = c.entries[k];
     const auto& r = runs[e.run];
     o << "<tr><td>" << (e.reaches ? std::to_string(k + 1) : "&ndash;") << "</td><td class=\"l\">"
-      << html_escape(r.case_name) << "<br><span class=\"note\">" << html_escape(r.case_file) << "</span></td>";
+      << html_escape(r.case_name) << "<br><span class=\"note\">" << html_escape(r.case_file) << "</span></td><td"
+      << (e.misruns > 0 ? " class=\"warn\"" : "") << ">" << e.misruns << "</td><td>"
+      << f("%.4g", e.misrun_volume * vu.scale) << "</td>";
     if (e.reaches)
-      o << "<td>" << f("%.4g", e.time) << "</td><td>" << e.pores << "</td><td>" << f("%.4g", e.pore_volume * vu.scale)
-        << "</td>";
+      o << "<td>" << f("%.4g", e.time) << "</td><td" << (e.cold_shuts > 0 ? " class=\"warn\"" : "") << ">"
+        << e.cold_shuts << "</td><td>" << e.pores << "</td><td>" << f("%.4g", e.pore_volume * vu.scale) << "</td>";
     else
-      o << "<td class=\"warn\" colspan=\"3\">never reaches it</td>";
+      o << "<td class=\"warn\" colspan=\"4\">never reaches it</td>";
     o << "<td>" << r.trapped().size() << "</td><td>" << f("%.4g", r.trapped_volume() * vu.scale) << "</td><td>"
       << (r.time_filled >= 0 ? f("%.4g", r.time_filled) : "not reached") << "</td><td>" << f("%.4f", r.final_fill())
       << "</td><td>" << f("%.3g", max_gate_speed(r)) << "</td><td>" << f("%.3g", r.critical_gate_velocity) << "</td><td"

@@ -87,6 +87,16 @@ double RunAnalysis::gate_excess() const {
   return e;
 }
 
+int RunAnalysis::cold_shuts() const {
+  return int(std::count_if(meetings.begin(), meetings.end(), [](const ColdShut& m) { return m.cold; }));
+}
+
+Real RunAnalysis::misrun_volume() const {
+  Real v = 0;
+  for (const Misrun& m : misruns) v += m.volume;
+  return v;
+}
+
 struct RunAnalyzer::State {
   CaseConfig config;
   PostOptions options;
@@ -531,10 +541,8 @@ std::string summary_table(const RunAnalysis& r) {
     double coldest = std::numeric_limits<double>::infinity();
     for (double t : r.fill_temperature)
       if (std::isfinite(t)) coldest = std::min(coldest, t);
-    size_t cold = 0;
-    for (const auto& m : r.meetings) cold += m.cold;
-    Real misrun_volume = 0;
-    for (const auto& m : r.misruns) misrun_volume += m.volume;
+    const int cold = r.cold_shuts();
+    const Real misrun_volume = r.misrun_volume();
     o << "  coldest fill          "
       << (std::isfinite(coldest) ? printf_string("%.1f °C", coldest - 273.15) : std::string("none")) << "\n";
     o << "  cold-shut candidates  " << cold << " (fronts meeting below " << printf_string("%.1f", r.cold_shut_temperature - 273.15)

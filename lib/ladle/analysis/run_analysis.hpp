@@ -125,6 +125,9 @@ struct RunAnalysis {
   Real trapped_volume() const;
   /// max over gates of (max speed - critical), >= 0.
   double gate_excess() const;
+  /// Hot metal: the cold-shut candidates of the whole run, and the misruns' volume at its end.
+  int cold_shuts() const;
+  Real misrun_volume() const;
 };
 
 class RunAnalyzer {
