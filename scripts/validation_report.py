@@ -15,6 +15,22 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def kept_sections(path, written):
+    """The numbered sections of the existing docs/validation.md that this script does not write
+    (the CI-size ones kept by hand, e.g. section 8, hot metal), verbatim and in their order."""
+    if not os.path.exists(path):
+        return []
+    numbers = {line.split(".")[0] for line in written if line.startswith("## ") and line[3:4].isdigit()}
+    kept, keep = [], False
+    with open(path) as f:
+        for line in f.read().split("\n"):
+            if line.startswith("## "):
+                keep = line[3:4].isdigit() and line.split(".")[0] not in numbers
+            if keep:
+                kept.append(line)
+    return kept
+
+
 def shifting_section(v, to_ms):
     """Section 7: particle shifting against the defaults, case by case."""
     pairs = [k for k in sorted(v) if k.endswith("_shifting") and k[: -len("_shifting")] in v]
@@ -527,6 +543,7 @@ def main():
            '  are not in `data/refdata/`).', ""]
 
     md += shifting_section(v, to_ms)
+    md += kept_sections(os.path.join(docs, "validation.md"), md)
 
     md += ["## Cost", "", "| run | steps | wall time |", "|---|---|---|"]
     for k in sorted(v):

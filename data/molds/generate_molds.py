@@ -25,8 +25,9 @@ obstacle_tank_3d.stl  the SPHERIC benchmark 2 tank (MARIN's dam break with a box
                et al. 2005, J. Comput. Phys. 206, 363; in the layout of PySPH's example) at 1:10:
                x[0,322] y[0,100] z[0,100], less the box x[242,258] y[30,70] z[0,16.1].
 
-fluidity_channel.stl  a fluidity channel (issue 20): a straight strip 8 mm thick and 600 mm long,
-               x[0,600] y[0,8] z[0,10], fed through its end x = 0 (docs/validation.md section 8).
+fluidity_channel.stl  a head-fed fluidity channel (issue 20): a straight strip 8 mm thick and
+               800 mm long, x[0,800] y[0,8] z[0,10], that leaves the foot of a reservoir
+               x[-60,0] y[0,130] (docs/validation.md section 8).
 
 They are unions (minus holes) of axis-aligned boxes, triangulated on the one grid made of every
 box's bounds: every boundary face of a grid cell becomes two triangles, so coplanar faces share
@@ -121,7 +122,7 @@ def main():
     write_ascii_stl(os.path.join(here, "impact_tank_2d.stl"), "impact_tank_2d", impact)
     obstacle = boxes_surface(add=[((0, 0, 0), (322, 100, 100))], subtract=[((242, 30, 0), (258, 70, 16.1))])
     write_ascii_stl(os.path.join(here, "obstacle_tank_3d.stl"), "obstacle_tank_3d", obstacle)
-    channel = boxes_surface(add=[((0, 0, 0), (600, 8, 10))], subtract=[])
+    channel = boxes_surface(add=[((0, 0, 0), (800, 8, 10)), ((-60, 0, 0), (0, 130, 10))], subtract=[])
     write_ascii_stl(os.path.join(here, "fluidity_channel.stl"), "fluidity_channel", channel)
     print(f"seed_mold.stl: {len(seed)} triangles; casting_3d.stl: {len(casting)} triangles; "
           f"tanks: {len(tank)}, {len(cup)}, {len(dam)}, {len(impact)}, {len(obstacle)} triangles")

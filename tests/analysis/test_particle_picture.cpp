@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ladle/analysis/particle_picture.hpp"
+#include "ladle/core/error.hpp"
 
 using namespace ladle;
 using namespace ladle::analysis;
@@ -34,4 +35,25 @@ TEST(ParticlePicture, ColoursBySpeedAtThePosition) {
   o.field = ParticleField::Pressure;
   snap.fields.erase(snap.fields.begin() + 1);  // pressure pictures need no velocity
   EXPECT_NO_THROW(render_particles(mask, snap, o));
+}
+
+// Hot metal: the snapshot's temperature (K) is shown in °C, on the range the caller sets (one
+// scale for a warm and a cold pour); a snapshot without temperatures is refused.
+TEST(ParticlePicture, TemperatureInCelsiusOnTheGivenScale) {
+  PointCloud snap;
+  snap.points = {Vec3(0.01, 0.01, 0), Vec3(0.02, 0.01, 0), Vec3(0.03, 0.01, 0)};
+  snap.add_field("kind", 1, true).values = {0, 1, 0};  // the wall particle is left out
+  snap.add_field("temperature", 1).values = {973.15, 900.0, 903.15};
+  ParticlePictureOptions o;
+  o.field = ParticleField::Temperature;
+  o.low = 557;
+  o.high = 713;
+  const ParticleValues v = particle_values(snap, o);
+  ASSERT_EQ(v.fluid.size(), 2u);
+  EXPECT_NEAR(v.value[0], 700.0, 1e-9);
+  EXPECT_NEAR(v.value[1], 630.0, 1e-9);
+  EXPECT_EQ(v.low, 557);
+  EXPECT_EQ(v.high, 713);
+  snap.fields.pop_back();
+  EXPECT_THROW(particle_values(snap, o), InputError);
 }

@@ -2,7 +2,7 @@
 add_library(ladle_validation STATIC scenarios.cpp)
 target_include_directories(ladle_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ladle_validation PUBLIC ladle_integrate ladle_io)
-ladle_test(validation SOURCES test_still_water.cpp test_seed_fill.cpp test_inverted_cup.cpp test_impacts.cpp LIBS ladle_validation ladle_geometry)
+ladle_test(validation SOURCES test_still_water.cpp test_seed_fill.cpp test_inverted_cup.cpp test_impacts.cpp test_fluidity.cpp LIBS ladle_validation ladle_geometry)
 add_executable(ladle-validate validate_main.cpp)
 target_link_libraries(ladle-validate PRIVATE ladle_validation)
 add_executable(ladle-seed-measure seed_measure.cpp)
