@@ -31,6 +31,27 @@ def kept_sections(path, written):
     return kept
 
 
+def fluidity_section(v):
+    """Section 9: the head-fed fluidity channel (issue 20) at the case's dx, against Flemings."""
+    keys = sorted((k for k in v if k.startswith("fluidity_")), key=lambda k: v[k]["superheat"])
+    if not keys:
+        return []
+    md = ["## 9. Fluidity, head-fed, at the case's dx (issue 20; `scripts/validate`)", "",
+          "`data/cases/validation/fluidity-2d.toml` as in section 8, at the resolution of this run",
+          "(section 8 has the CI test's, at twice the case's dx). Flemings' t_f = (A/S) rho (kappa L +",
+          "c dT) / (h (T_l - T_0)); the wall's bound is the same with T_pour for T_l, below which no",
+          "flow can stop.", "",
+          "| superheat | dx | flow length | stop | Flemings' t_f | stop against t_f | the wall's bound | held metal | stopped |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    for k in keys:
+        r = v[k]
+        md.append(f"| {r['superheat']:.0f} K | {r['dx']*1e3:g} mm | {r['length']*1e3:.0f} mm | {r['stop_time']:.2f} s | "
+                  f"{r['flemings_time']:.3f} s | {100*(r['stop_time']/r['flemings_time']-1):+.0f} % | "
+                  f"{r['bound_time']:.3f} s | {100*r['held_share']:.0f} % | {'yes' if r['stopped'] else '**no**'} |")
+    md.append("")
+    return md
+
+
 def shifting_section(v, to_ms):
     """Section 7: particle shifting against the defaults, case by case."""
     pairs = [k for k in sorted(v) if k.endswith("_shifting") and k[: -len("_shifting")] in v]
@@ -543,7 +564,9 @@ def main():
            '  are not in `data/refdata/`).', ""]
 
     md += shifting_section(v, to_ms)
-    md += kept_sections(os.path.join(docs, "validation.md"), md)
+    fluidity = fluidity_section(v)
+    md += kept_sections(os.path.join(docs, "validation.md"), md + fluidity)
+    md += fluidity
 
     md += ["## Cost", "", "| run | steps | wall time |", "|---|---|---|"]
     for k in sorted(v):

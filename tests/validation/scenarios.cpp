@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -12,7 +13,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ladle/geometry/mesher.hpp"
 #include "ladle/integrate/simulation.hpp"
+#include "ladle/thermal/enthalpy_curve.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
 #include "support/box_case.hpp"
 
@@ -477,6 +480,55 @@ void run(Lobovsky& l) {
   l.leaks = sim.leaks().size();
   l.steps = sim.step_count();
   l.wall_seconds = now_s() - t0;
+}
+
+void run(Fluidity& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CaseConfig c = read_case(r.case_file);
+  c.dx *= r.dx_scale;
+  r.dx = c.dx;
+  ThermalSettings& t = c.thermal;
+  t.pour_temperature = t.initial_temperature = t.liquidus + r.superheat;
+  MeshResult mesh = build_mesh(c);
+  Simulation sim(SolverSettings::from_case(c), mesh.particles, &mesh.cavity);
+  const EnthalpyCurve& curve = *sim.domain().enthalpy_curve;
+  const double half_thickness = 0.004;  // m: data/molds/fluidity_channel.stl, y [0, 8] mm
+  r.flemings_time = half_thickness * c.density * (t.coherency * t.latent_heat + t.specific_heat * r.superheat) /
+                    (t.heat_transfer_coefficient * (t.liquidus - t.mold_temperature));
+  r.bound_time = r.flemings_time * (t.liquidus - t.mold_temperature) / (t.pour_temperature - t.mold_temperature);
+  const double sample = 0.01, still_for = 0.15;
+  const size_t window = size_t(still_for / sample + 0.5);
+  std::vector<double>& front = r.front.y;
+  while (sim.time() < c.end_time - 1e-12) {
+    const double next = sample * double(front.size() + 1);
+    while (sim.time() < next - 1e-12) sim.step(next - sim.time());
+    double x_max = 0;
+    for (const Vec3& x : sim.fluid().x) x_max = std::max(x_max, double(x.x()));
+    r.front.x.push_back(sim.time());
+    front.push_back(x_max);
+    if (front.size() % 10 == 0)
+      std::fprintf(stderr, "  fluidity %.0f K: t %.2f s, front %.1f mm\n", r.superheat, sim.time(), x_max * 1e3);
+    if (front.size() > window && front.back() - front[front.size() - 1 - window] < 0.5 * c.dx && front.back() > 0.05) {
+      r.stopped = true;
+      break;
+    }
+  }
+  r.length = front.back() + 0.5 * c.dx;
+  for (size_t k = 0; k < front.size(); ++k)
+    if (front[k] >= front.back() - c.dx) {
+      r.stop_time = r.front.x[k];
+      break;
+    }
+  size_t in_channel = 0, held = 0;
+  const FluidParticles& f = sim.fluid();
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (f.x[i].x() <= 0) continue;
+    ++in_channel;
+    held += curve.held(curve.solid_fraction(f.enthalpy[i])) ? 1 : 0;
+  }
+  r.held_share = double(held) / double(std::max<size_t>(in_channel, 1));
+  r.steps = sim.step_count();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace ladle::validation

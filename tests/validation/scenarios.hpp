@@ -116,4 +116,25 @@ struct Lobovsky {
 };
 void run(Lobovsky& l);
 
+/// The head-fed fluidity channel (issue 20), data/cases/validation/fluidity-2d.toml through the
+/// CAD pipeline, at a superheat and a multiple of the case's dx. The front (the farthest metal)
+/// is taken every 10 ms until it has moved under dx/2 in 0.15 s, or the case's end time.
+struct Fluidity {
+  std::string case_file;    ///< data/cases/validation/fluidity-2d.toml
+  double superheat = 50;    ///< K over the liquidus
+  double dx_scale = 1;      ///< of the case's dx
+  // results
+  double dx = 0;             ///< m
+  double length = 0;         ///< m, the front's farthest reach along the channel
+  double stop_time = 0;      ///< s, when the front came within dx of it
+  double flemings_time = 0;  ///< s, Flemings' t_f = (A/S) rho (kappa L + c dT) / (h (T_l - T_0))
+  double bound_time = 0;     ///< s, the wall's bound: t_f with T_pour for T_l in the divisor
+  bool stopped = false;      ///< the front stood still before the end time
+  double held_share = 0;     ///< of the metal in the channel, the share held (fs >= coherency)
+  Curve front;               ///< x: time (s), y: the front (m)
+  long long steps = 0;
+  double wall_seconds = 0;
+};
+void run(Fluidity& f);
+
 }  // namespace ladle::validation

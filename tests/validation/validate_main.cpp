@@ -143,6 +143,24 @@ int main(int argc, char** argv) {
                              {"leaks", p.leaks}, {"steps", p.steps}, {"wall_seconds", p.wall_seconds}};
     write_curves(out / ("poiseuille_" + mn + ".csv"), "y_m,u_sim,y_m,u_exact", {&p.profile, &p.exact});
   }
+  // The head-fed fluidity channel at the case's dx (quick: twice it, the CI test's), three superheats.
+  for (double superheat : {20.0, 40.0, 60.0}) {
+    Fluidity f;
+    f.case_file = std::string(LADLE_SOURCE_DIR) + "/data/cases/validation/fluidity-2d.toml";
+    f.superheat = superheat;
+    f.dx_scale = quick ? 2.0 : 1.0;
+    run(f);
+    std::fprintf(stderr,
+                 "fluidity %.0f K dx %g mm: flow length %.1f mm, stopped at %.3f s (%s), Flemings' t_f %.3f s, the "
+                 "wall's bound %.3f s, held %.2f (%.0f s)\n",
+                 superheat, f.dx * 1e3, f.length * 1e3, f.stop_time, f.stopped ? "still" : "moving at the end",
+                 f.flemings_time, f.bound_time, f.held_share, f.wall_seconds);
+    const std::string key = "fluidity_" + std::to_string(int(superheat)) + "K";
+    j[key] = {{"dx", f.dx}, {"superheat", superheat}, {"length", f.length}, {"stop_time", f.stop_time},
+              {"flemings_time", f.flemings_time}, {"bound_time", f.bound_time}, {"stopped", f.stopped},
+              {"held_share", f.held_share}, {"steps", f.steps}, {"wall_seconds", f.wall_seconds}};
+    write_curves(out / (key + ".csv"), "t_s,front_m", {&f.front});
+  }
   j["quick"] = quick;
   std::ofstream(out / "validation.json") << j.dump(2) << "\n";
   return 0;
