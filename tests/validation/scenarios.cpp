@@ -15,8 +15,8 @@
 
 #include "ladle/geometry/mesher.hpp"
 #include "ladle/integrate/simulation.hpp"
-#include "ladle/thermal/enthalpy_curve.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
+#include "ladle/thermal/enthalpy_curve.hpp"
 #include "support/box_case.hpp"
 
 namespace ladle::validation {
@@ -483,7 +483,7 @@ void run(Lobovsky& l) {
 }
 
 void run(Fluidity& r) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = now_s();
   CaseConfig c = read_case(r.case_file);
   c.dx *= r.dx_scale;
   r.dx = c.dx;
@@ -528,7 +528,7 @@ void run(Fluidity& r) {
   }
   r.held_share = double(held) / double(std::max<size_t>(in_channel, 1));
   r.steps = sim.step_count();
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds = now_s() - t0;
 }
 
 }  // namespace ladle::validation

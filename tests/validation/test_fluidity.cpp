@@ -13,6 +13,8 @@
 // its metal has given up at least kappa L + c dT a unit mass, and no wall draws more than
 // h (T_pour - T_0) a unit area, so
 //   t_stop >= (A/S) rho (kappa L + c dT) / (h (T_pour - T_0)).
+// The bound counts the channel's walls only: the reservoir's walls chill the metal a little
+// before it enters, which it leaves out (the closest pour stops at 0.55 s against 0.35 s).
 // Flemings' metal is mixed over the section; here the core stays liquid behind a shell that
 // grows from the walls (docs/validation.md section 8 gives the gap).
 // Labelled validation: one to two minutes a superheat, too slow for the sanitizer build.

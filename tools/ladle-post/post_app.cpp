@@ -70,6 +70,10 @@ void write_particle_pictures(const CaseConfig& config, const PostAppOptions& opt
   ensure_writable_directory(dir, "pictures");
   std::unique_ptr<render::Renderer> renderer;
   if (rendered) renderer = std::make_unique<render::Renderer>(mask);
+  const ThermalSettings& th = config.thermal;
+  double hottest = std::max(th.pour_temperature, th.initial_temperature);
+  for (const auto& row : th.pour_schedule) hottest = std::max(hottest, double(row.second));
+  const double temperature_low = th.solidus - 273.15, temperature_high = std::max(hottest, th.liquidus + 100.0) - 273.15;
   for (double t : options.picture_times) {
     const auto& [time, file] = series[nearest_snapshot(series, t)];
     const PointCloud snap = read_vtp(file);
@@ -82,13 +86,7 @@ void write_particle_pictures(const CaseConfig& config, const PostAppOptions& opt
           std::string("particles_") + (speed ? "speed_" : hot ? "temperature_" : "pressure_") + stamp + ".png";
       analysis::ParticlePictureOptions po;
       po.field = field;
-      if (hot) {
-        const ThermalSettings& th = config.thermal;
-        double hottest = std::max(th.pour_temperature, th.initial_temperature);
-        for (const auto& row : th.pour_schedule) hottest = std::max(hottest, double(row.second));
-        po.low = th.solidus - 273.15;
-        po.high = std::max(hottest, th.liquidus + 100.0) - 273.15;
-      }
+      if (hot) po.low = temperature_low, po.high = temperature_high;
       if (!renderer) {
         po.title = "T " + stamp.substr(1) + " S";
         write_bytes_atomically(dir / name, analysis::encode_png(analysis::render_particles(mask, snap, po)));
