@@ -5,7 +5,8 @@
 // - a still pool cooling through its floor with h (the plane wall's series solution): the
 //   mean temperature within 2 %;
 // - the one-phase Stefan problem (Neumann): a pure metal at its melting point on a chill, the
-//   solid's thickness against 2 lambda sqrt(alpha t) within 5 %.
+//   solid's thickness against 2 lambda sqrt(alpha t) within 5 %;
+// - the rates held over a heat interval against rates every step: within 0.5 % of the drop.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -179,6 +180,51 @@ TEST(Thermal, StillPoolCoolsThroughItsFloorAsThePlaneWall) {
     EXPECT_NEAR(sim.domain().mold.heat_taken(), mass * t.specific_heat * (400 - mean),
                 1e-6 * mass * t.specific_heat * 100);
   }
+}
+
+// Heat steps (integrate/stepper.cpp): the rates held over 1 ms against rates every step, on the
+// pool with A356's values over a die (h = 2 kW/(m2 K)), where the step is some 40 times
+// shorter than the interval and the interval under its caps. The metal's mean temperature and
+// the mold's heat agree within 0.5 % of the drop (a rate held at zero between heat steps would
+// move a fortieth of the heat; a rate applied twice, twice the heat).
+TEST(Thermal, HeatStepsAgreeWithEveryStep) {
+  auto cooled = [](double interval, double& mold_heat, long long& steps) {
+    Scene sc = box_scene(2, 1e-3, Vec3(0.02, 0.02, 0), 0.01, 0, 9.81, 10.0);
+    ThermalSettings& t = sc.s.thermal;
+    t.specific_heat = 963;
+    t.conductivity_liquid = 80;
+    t.conductivity_solid = 151;
+    t.latent_heat = 389e3;
+    t.liquidus = 886.15;
+    t.solidus = 830.15;
+    t.initial_temperature = 973.15;
+    t.mold_temperature = 573.15;
+    t.heat_transfer_coefficient = 2000;
+    t.heat_interval = interval;
+    Simulation sim(sc.s, sc.mesh, &sc.cavity);
+    run_to(sim, 0.3);
+    const FluidParticles& f = sim.fluid();
+    double mean = 0, mass = 0;
+    for (size_t i = 0; i < f.size(); ++i) {
+      mean += f.m[i] * temperature(sim, i);
+      mass += f.m[i];
+    }
+    mold_heat = sim.domain().mold.heat_taken() / (mass * t.specific_heat);  // K of the metal
+    steps = sim.domain().steps;
+    return mean / mass;
+  };
+  double heat_every = 0, heat_held = 0;
+  long long steps = 0;
+  const double every = cooled(0.0, heat_every, steps);
+  const double held = cooled(1e-3, heat_held, steps);
+  const double drop = 973.15 - every;
+  std::printf("heat steps: pool at 0.3 s (%lld steps): mean %.4f K every step, %.4f K held over 1 ms (%+.3f %% of "
+              "the %.2f K drop); mold heat %+.3f %%\n",
+              steps, every, held, 100 * (held - every) / drop, drop, 100 * (heat_held - heat_every) / heat_every);
+  ASSERT_GT(steps, 6000);  // the interval spans many steps (0.3 s, dt ~ 4e-5 s)
+  EXPECT_GT(drop, 10.0);
+  EXPECT_NEAR(held, every, 0.005 * drop);
+  EXPECT_NEAR(heat_held, heat_every, 0.005 * heat_every);
 }
 
 // One-phase Stefan problem (Neumann's solution, e.g. Alexiades & Solomon 1993, section 2.2):

@@ -490,7 +490,9 @@ void run(Fluidity& r) {
   ThermalSettings& t = c.thermal;
   t.pour_temperature = t.initial_temperature = t.liquidus + r.superheat;
   MeshResult mesh = build_mesh(c);
-  Simulation sim(SolverSettings::from_case(c), mesh.particles, &mesh.cavity);
+  SolverSettings settings = SolverSettings::from_case(c);
+  if (r.heat_interval >= 0) settings.thermal.heat_interval = r.heat_interval;
+  Simulation sim(settings, mesh.particles, &mesh.cavity);
   const EnthalpyCurve& curve = *sim.domain().enthalpy_curve;
   const double half_thickness = 0.004;  // m: data/molds/fluidity_channel.stl, y [0, 8] mm
   r.flemings_time = half_thickness * c.density * (t.coherency * t.latent_heat + t.specific_heat * r.superheat) /

@@ -123,6 +123,7 @@ struct Fluidity {
   std::string case_file;    ///< data/cases/validation/fluidity-2d.toml
   double superheat = 50;    ///< K over the liquidus
   double dx_scale = 1;      ///< of the case's dx
+  double heat_interval = -1;  ///< s, the solver's heat steps (ThermalSettings::heat_interval); < 0: its own
   // results
   double dx = 0;             ///< m
   double length = 0;         ///< m, the front's farthest reach along the channel

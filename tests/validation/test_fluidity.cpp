@@ -1,8 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Fluidity (issue 20, prove-it 4): A356 runs from a reservoir along a thin channel chilled by
 // its mold until the channel chokes, data/cases/validation/fluidity-2d.toml through the CAD
-// pipeline, at three superheats and at twice the case's dx (the suite's time; scripts/validate
-// runs the case's dx). The flow length must grow with the superheat, and the flow must stop.
+// pipeline, at twice the case's dx (the suite's time; scripts/validate runs the case's dx).
+// The flow must stop, and its length must grow with the superheat.
+// Where the channel chokes is chaotic: pours 0.1 K apart, or with the heat steps every step
+// instead of every millisecond, stop up to 80 mm apart (at 20 K: 444 to 523 mm over eight such
+// pours, a standard deviation of 28 mm, 6 %; docs/validation.md section 8). One pour a
+// superheat cannot show 20 K of superheat (about +25 mm); so the test pours three, 0.1 K apart,
+// at 20 and at 60 K, and asserts that the mean length grows by more than three standard errors
+// of the difference, from the spread of the pours themselves. 40 K is poured once, reported.
 // Against Flemings' estimate of the flow time (Flemings, Niiyama & Taylor 1961, AFS Trans. 69,
 // 625; the slot form in Flemings, Solidification Processing, 1974, ch. 7):
 //   t_f = (A/S) rho (kappa L + c dT) / (h (T_l - T_0)),   L_f = V t_f,
@@ -17,11 +23,16 @@
 // before it enters, which it leaves out (the closest pour stops at 0.55 s against 0.35 s).
 // Flemings' metal is mixed over the section; here the core stays liquid behind a shell that
 // grows from the walls (docs/validation.md section 8 gives the gap).
-// Labelled validation: one to two minutes a superheat, too slow for the sanitizer build.
+// Labelled validation: seven pours of about a minute each, two at a time (one thread each),
+// too slow for the sanitizer build.
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "scenarios.hpp"
@@ -29,26 +40,55 @@
 using namespace ladle;
 using namespace ladle::validation;
 
+namespace {
+double mean_length(const std::vector<Fluidity>& pours) {
+  double sum = 0;
+  for (const auto& r : pours) sum += r.length;
+  return sum / double(pours.size());
+}
+/// The squared standard error of the mean length.
+double squared_error(const std::vector<Fluidity>& pours) {
+  const double mean = mean_length(pours);
+  double sum = 0;
+  for (const auto& r : pours) sum += (r.length - mean) * (r.length - mean);
+  return sum / double(pours.size() - 1) / double(pours.size());
+}
+}  // namespace
+
 TEST(Fluidity, FlowLengthGrowsWithSuperheatAndStopsNoSoonerThanTheWallAllows) {
   std::vector<Fluidity> runs;
-  for (double superheat : {20.0, 40.0, 60.0}) {
+  for (double superheat : {19.9, 20.0, 20.1, 40.0, 59.9, 60.0, 60.1}) {
     Fluidity r;
     r.case_file = std::string(LADLE_SOURCE_DIR) + "/data/cases/validation/fluidity-2d.toml";
     r.superheat = superheat;
     r.dx_scale = 2.0;
-    run(r);
     runs.push_back(r);
-    std::printf("fluidity, superheat %.0f K: flow length %.1f mm, stopped at %.3f s (%s), Flemings' t_f %.3f s "
+  }
+  // Two pours at a time, one thread each: a 2D channel of a few thousand particles gains little
+  // from a second thread (ctest runs two tests side by side as well).
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    omp_set_num_threads(1);
+    for (size_t k; (k = next++) < runs.size();) run(runs[k]);
+  };
+  std::thread second(worker);
+  worker();
+  second.join();
+  std::vector<Fluidity> low, high;
+  for (const Fluidity& r : runs) {
+    std::printf("fluidity, superheat %.1f K: flow length %.1f mm, stopped at %.3f s (%s), Flemings' t_f %.3f s "
                 "(%+.1f %%), mean front speed %.2f m/s, Flemings' length at it %.1f mm; held %.2f of the channel's metal\n",
                 r.superheat, r.length * 1e3, r.stop_time, r.stopped ? "still" : "still moving at the end",
                 r.flemings_time, 100 * (r.stop_time / r.flemings_time - 1), r.length / r.stop_time,
                 r.length / r.stop_time * r.flemings_time * 1e3, r.held_share);
+    EXPECT_TRUE(r.stopped) << "superheat " << r.superheat << " K: the flow did not stop";
+    EXPECT_GE(r.stop_time, r.bound_time) << "the wall drew heat faster than h (T_pour - T_0) allows";
+    if (r.superheat < 30) low.push_back(r);
+    if (r.superheat > 50) high.push_back(r);
   }
-  for (size_t k = 0; k < runs.size(); ++k) {
-    EXPECT_TRUE(runs[k].stopped) << "superheat " << runs[k].superheat << " K: the flow did not stop";
-    EXPECT_GE(runs[k].stop_time, runs[k].bound_time) << "the wall drew heat faster than h (T_pour - T_0) allows";
-    if (k > 0) {
-      EXPECT_GT(runs[k].length, runs[k - 1].length) << "the flow length grows with the superheat";
-    }
-  }
+  const double gain = mean_length(high) - mean_length(low);
+  const double error = std::sqrt(squared_error(low) + squared_error(high));
+  std::printf("fluidity: mean flow length %.1f mm at 20 K, %.1f mm at 60 K: %+.1f mm, %.1f standard errors\n",
+              1e3 * mean_length(low), 1e3 * mean_length(high), 1e3 * gain, gain / error);
+  EXPECT_GT(gain, 3 * error) << "the flow length grows with the superheat, beyond the pours' own scatter";
 }

@@ -245,8 +245,8 @@ void run_case(const BenchCase& c, int steps_override, int repeat, PairPrecision 
     // time (all threads, OpenMP spin-waits included) gives the per-core rate that the
     // machine's own load does not dilute.
     std::printf("%d thread%s: %.3f s wall (runs: %s), %.3f s CPU; %.4g particle-steps/s (fluid only %.4g); "
-                "per CPU-second %.4g; phases %%: predict %.1f sort %.1f ghosts %.1f rates %.1f integrate %.1f "
-                "inlet %.1f thermal %.1f\n",
+                "per CPU-second %.4g; phases %%: predict %.2f sort %.2f ghosts %.2f rates %.2f integrate %.2f "
+                "inlet %.2f thermal %.2f\n",
                 threads, threads > 1 ? "s" : " ", t.wall, walls.c_str(), t.cpu, rate[threads],
                 double(t.fluid) * steps / t.wall, double(t.total) * steps / t.cpu, 100 * ph.predict / sum,
                 100 * ph.sort / sum, 100 * ph.ghosts / sum, 100 * ph.rates / sum, 100 * ph.integrate / sum,

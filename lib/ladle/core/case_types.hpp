@@ -209,6 +209,11 @@ struct ThermalSettings {
   Real mold_conductivity = 0.6;       ///< W/(m K)
   Real mold_density = 1520.0;         ///< kg/m3
   Real mold_specific_heat = 900.0;    ///< J/(kg K)
+  /// s: the energy equation's rates (conduction, loss to the mold) are computed once per heat
+  /// interval and held over its steps; 0 computes them every step. Not a case key: the
+  /// solver's choice (at most a tenth of the metal's diffusion time h^2 / alpha), kept here so
+  /// that the tests can compare it with every step (integrate/stepper.cpp, "heat steps").
+  Real heat_interval = 1e-3;
 
   bool enabled() const { return model == ThermalModel::Enthalpy; }
   /// The pour temperature at time t (the schedule, constant outside it).

@@ -45,6 +45,7 @@ Domain::Domain(const SolverSettings& s, const PointCloud& mesh) : settings(s) {
   set_box();
   init_ghost_values();
   time = s.start_time;
+  heat_step_due = time;
 }
 
 void Domain::add_mesh_particles(const PointCloud& mesh, std::vector<Vec3>& blocks) {
@@ -255,6 +256,8 @@ void Domain::write_state(StateWriter& out) const {
   out.put<std::uint8_t>(f.with_enthalpy);
   if (f.with_enthalpy) {
     out.put_vector(f.enthalpy);
+    out.put_vector(f.enthalpy_rate);
+    out.put(heat_step_due);
     mold.write_state(out);
   }
   out.put_vector(inlet.x);
@@ -300,10 +303,13 @@ void Domain::read_state(StateReader& in) {
     throw StateFileError(f.with_enthalpy ? "it was written without the energy equation" : "it was written with the energy equation");
   if (f.with_enthalpy) {
     in.get_vector(f.enthalpy);
+    in.get_vector(f.enthalpy_rate);
+    heat_step_due = in.get<Real>();
     mold.read_state(in);
   }
   const size_t n = f.x.size();
-  if (f.with_enthalpy && f.enthalpy.size() != n) throw StateFileError("fluid enthalpy array of the wrong length");
+  if (f.with_enthalpy && (f.enthalpy.size() != n || f.enthalpy_rate.size() != n))
+    throw StateFileError("fluid enthalpy arrays of the wrong length");
   for (size_t size : {f.v.size(), f.v_half.size(), f.a.size(), f.rho.size(), f.rho_half.size(), f.drho.size(),
                       f.p.size(), f.m.size(), f.id.size()})
     if (size != n) throw StateFileError("fluid arrays of unequal length");

@@ -83,6 +83,9 @@ struct Domain {
   /// With the energy equation: the metal's H(T) (a setting, never changed) and the mold's heat.
   std::optional<EnthalpyCurve> enthalpy_curve;
   MoldColumns mold;
+  /// s, when the energy equation's next heat step is due: its rates are computed then and held
+  /// until this time comes again (integrate/stepper.cpp, "heat steps").
+  Real heat_step_due = 0;
   std::vector<Leak> leaks;
   std::int64_t wall_contacts = 0;  ///< fluid particles put back into the cavity (all steps)
   Real max_wall_penetration = 0.0;  ///< m, the deepest a put-back particle had crossed the surface (all steps)

@@ -54,6 +54,24 @@ constexpr double kEta2PerH2 = 0.01;
 /// which took 2.5 % off the loss); less metal (a film, a drop) wets its share.
 constexpr double kWholeWetShare = 0.9;
 
+/// Heat steps: the energy equation's rates (Eq. (T3)'s conduction in the rate loop, Eq. (T4)'s
+/// loss to the mold) are computed once per heat interval and held over its steps, in the metal
+/// (FluidParticles::enthalpy_rate) and in the mold (MoldColumns::hold_power), so that both
+/// sides move the same heat. The step is set by the sound (about 1e-5 to 1e-4 s) and the heat
+/// moves on the scale of h^2 / alpha (0.05 s for A356 at h = 1.3 mm): holding the rates for
+/// a millisecond is forward Euler with that step, stable and within a per cent or so of every
+/// step (tests/integrate/test_thermal.cpp, Thermal.HeatStepsAgreeWithEveryStep), for a fifth
+/// of the cost. The interval is ThermalSettings::heat_interval (1 ms), at most a tenth of
+/// rho c h^2 / k (the conduction's explicit limit, Cleary & Monaghan 1999) and of
+/// rho c dx / h (a wall row's cooling time); the viscosity and the held state still follow
+/// each step's enthalpy.
+double heat_step_interval(const SolverSettings& s) {
+  const ThermalSettings& t = s.thermal;
+  const double rho_c = s.rho0 * t.specific_heat;
+  const double k = std::max(t.conductivity_liquid, t.conductivity_solid);
+  return std::min({t.heat_interval, 0.1 * rho_c * s.h * s.h / k, 0.1 * rho_c * s.dx / t.heat_transfer_coefficient});
+}
+
 template <class Kernel, int D, bool Periodic>
 class PhasedStepper final : public Stepper {
  public:
@@ -72,9 +90,10 @@ class PhasedStepper final : public Stepper {
   /// The energy equation: each particle's temperature, solid fraction and what follows from
   /// them (conductivity, viscosity, held or not), after the sort; the inlet at the pour's.
   void thermal_state(const Domain& dm);
-  /// Eq. (T4): the metal's loss to the mold, added to the rates of the conduction.
-  void wall_heat(const Domain& dm);
-  /// The mold columns over the step just chosen (thermal/mold_columns.hpp).
+  /// Eq. (T4): the metal's loss to the mold, added to the rates of the conduction, and the
+  /// mold's heat flows (a heat step).
+  void wall_heat(Domain& dm);
+  /// The mold over the step just chosen, under its held heat flows (thermal/mold_columns.hpp).
   void heat_mold(Domain& dm);
   void shift_directions(const Domain& dm);
   void choose_dt(Domain& dm, Real dt_cap);
@@ -109,6 +128,7 @@ class PhasedStepper final : public Stepper {
   bool shifting_ = false;
   ShiftingParameters shift_;
   bool thermal_ = false;                       ///< [thermal] model = "enthalpy"
+  double heat_interval_ = 0.0;                 ///< s, between heat steps (heat_step_interval)
   const EnthalpyCurve* curve_ = nullptr;       ///< the domain's
   double half_space_sum_ = 0.5;                ///< S_half of Eq. (T4)
   /// Eq. (T4)'s kernel: half the smoothing length, so that the wall draws its heat from the
@@ -147,13 +167,14 @@ class PhasedStepper final : public Stepper {
   std::uint64_t deferred_for_ = ~std::uint64_t(0);  ///< the decomposition deferred_ghosts_ is for
   std::vector<Real> shift_volume_;     ///< m / rho per fluid particle, for grad C
   // The energy equation: per fluid particle (cell order) T, k, mu, whether held, dH/dt; the
-  // ghosts' (no conduction, the liquid's viscosity) and the inlet's; per wall Eq. (T4)'s sums.
-  std::vector<Real> fluid_temperature_, fluid_conductivity_, fluid_viscosity_, enthalpy_rate_;
+  // ghosts' (no conduction, the liquid's viscosity) and the inlet's; per wall Eq. (T4)'s sums
+  // (a heat step's).
+  std::vector<Real> fluid_temperature_, fluid_conductivity_, fluid_viscosity_;
   std::vector<std::uint8_t> held_;
   std::vector<Real> ghost_temperature_, ghost_conductivity_, ghost_viscosity_;
   std::vector<Real> inlet_temperature_, inlet_conductivity_, inlet_viscosity_;
-  std::vector<Real> wall_sum_, wall_temperature_sum_, wall_conductivity_sum_, wall_factor_, wall_temperature_,
-      wall_power_;
+  std::vector<Real> wall_sum_, wall_temperature_sum_, wall_conductivity_sum_, wall_factor_, wall_temperature_;
+  bool heat_step_ = false;  ///< this step computes the energy equation's rates (else holds them)
   CellGrid wall_heat_grid_;  ///< the Type I particles in cells of wall_kernel_'s support (h), a 3^d stencil
   double max_viscosity_ = 0.0;  ///< Pa s, the largest of this step (the viscous step limit)
 };
@@ -211,6 +232,7 @@ PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& g
     if (!fused_ || !dm.enthalpy_curve)
       throw std::logic_error("the energy equation needs the fused rate loop (Morris viscosity, eta = 0.1 h)");
     curve_ = &*dm.enthalpy_curve;
+    heat_interval_ = heat_step_interval(s);
     half_space_sum_ = half_space_kernel_sum(wall_kernel_, s.dx, D);
     ghost_temperature_.assign(dm.ghosts.size(), 0.0);
     ghost_conductivity_.assign(dm.ghosts.size(), 0.0);
@@ -232,12 +254,14 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
   PhaseTimes& times = dm.times;
   ranks_.exchange_halo(dm);
   timed(times.sort, [&] { sort(dm); });
+  heat_step_ = thermal_ && dm.time >= dm.heat_step_due;
+  if (heat_step_) dm.heat_step_due = dm.time + heat_interval_;
   if (thermal_) timed(times.thermal, [&] { thermal_state(dm); });
   if (air_ && air_->due(dm.steps)) timed(times.air_detect, [&] { detect_air(dm); });
   timed(times.predict, [&] { predict(dm); });
   timed(times.ghosts, [&] { ghosts(dm); });
   timed(times.rates, [&] { rates(dm); });
-  if (thermal_) timed(times.thermal, [&] { wall_heat(dm); });
+  if (heat_step_) timed(times.thermal, [&] { wall_heat(dm); });
   if (shifting_) timed(times.rates, [&] { shift_directions(dm); });  // counted with the rates (same sweep kind)
   if (air_) timed(times.air, [&] { bubble_force(dm); });
   WallTally wall;
@@ -433,16 +457,19 @@ void PhasedStepper<Kernel, D, Periodic>::rates(Domain& dm) {
   const std::array<SphSource, 3> sources{fluid_source(dm), ghost_src, inlet_src};
   const SphTargets ft{&fluid_grid_, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr,
                       fluid_temperature_.data(), fluid_conductivity_.data(), fluid_viscosity_.data()};
-  if (thermal_) {  // the energy equation's instance of the fused loop, Eq. (T3) with the rates
+  if (thermal_) {  // the energy equation's instances of the fused loop: Eq. (T3) on heat steps
     const Vec3* wx = dm.walls.x.data();
-    if (mixed_pairs_)
-      fused_rates<D, Periodic, Kernel, 3, float, true>(kernel_, ft, 0, f.size(), sources, &wall_grid_, wx, mp_,
-                                                       diffusion_, f.drho.data(), f.a.data(), partition_,
-                                                       enthalpy_rate_.data());
-    else
-      fused_rates<D, Periodic, Kernel, 3, double, true>(kernel_, ft, 0, f.size(), sources, &wall_grid_, wx, mp_,
-                                                        diffusion_, f.drho.data(), f.a.data(), partition_,
-                                                        enthalpy_rate_.data());
+    auto run = [&]<class P, PairHeat Heat>() {
+      fused_rates<D, Periodic, Kernel, 3, P, Heat>(kernel_, ft, 0, f.size(), sources, &wall_grid_, wx, mp_, diffusion_,
+                                                   f.drho.data(), f.a.data(), partition_, f.enthalpy_rate.data());
+    };
+    if (mixed_pairs_) {
+      if (heat_step_) run.template operator()<float, PairHeat::Conduction>();
+      else run.template operator()<float, PairHeat::Viscosity>();
+    } else {
+      if (heat_step_) run.template operator()<double, PairHeat::Conduction>();
+      else run.template operator()<double, PairHeat::Viscosity>();
+    }
     return;
   }
   if (mixed_pairs_) {
@@ -469,7 +496,7 @@ template <class Kernel, int D, bool Periodic>
 void PhasedStepper<Kernel, D, Periodic>::thermal_state(const Domain& dm) {
   const FluidParticles& f = dm.fluid;
   const size_t n = f.size();
-  for (auto* v : {&fluid_temperature_, &fluid_conductivity_, &fluid_viscosity_, &enthalpy_rate_}) v->resize(n);
+  for (auto* v : {&fluid_temperature_, &fluid_conductivity_, &fluid_viscosity_}) v->resize(n);
   held_.resize(n);
   const EnthalpyCurve& curve = *curve_;
   double mu_max = curve.liquid_viscosity();
@@ -491,12 +518,11 @@ void PhasedStepper<Kernel, D, Periodic>::thermal_state(const Domain& dm) {
 }
 
 template <class Kernel, int D, bool Periodic>
-void PhasedStepper<Kernel, D, Periodic>::wall_heat(const Domain& dm) {
-  const FluidParticles& f = dm.fluid;
+void PhasedStepper<Kernel, D, Periodic>::wall_heat(Domain& dm) {
+  FluidParticles& f = dm.fluid;
   const WallParticles& w = dm.walls;
   const size_t nw = w.size();
-  for (auto* v : {&wall_sum_, &wall_temperature_sum_, &wall_conductivity_sum_, &wall_factor_, &wall_temperature_,
-                  &wall_power_})
+  for (auto* v : {&wall_sum_, &wall_temperature_sum_, &wall_conductivity_sum_, &wall_factor_, &wall_temperature_})
     v->resize(nw);
   wall_metal_sums(wall_kernel_, fluid_grid_, ghost_search_grid(), f.x.data(), fluid_inv_rho_.data(), f.m.data(),
                   fluid_temperature_.data(), fluid_conductivity_.data(), w.x.data(), nw, wall_sum_.data(),
@@ -507,31 +533,23 @@ void PhasedStepper<Kernel, D, Periodic>::wall_heat(const Domain& dm) {
     const double s = wall_sum_[k];
     wall_temperature_[k] = dm.mold.surface_temperature(k);
     if (!(s > 0)) {
-      wall_factor_[k] = wall_power_[k] = 0.0;
+      wall_factor_[k] = 0.0;
+      dm.mold.hold_power(k, 0.0);
       continue;
     }
     const double h_w = 1.0 / (mold_resistance + 0.5 * s_.dx * s / wall_conductivity_sum_[k]);
     wall_factor_[k] = h_w * w.area[k] / std::max(s, kWholeWetShare * half_space_sum_);
-    wall_power_[k] = wall_factor_[k] * (wall_temperature_sum_[k] - wall_temperature_[k] * s);
+    dm.mold.hold_power(k, wall_factor_[k] * (wall_temperature_sum_[k] - wall_temperature_[k] * s));
   }
   wall_heat_loss(wall_kernel_, wall_heat_grid_, w.x.data(), wall_factor_.data(), wall_temperature_.data(), f.x.data(),
-                 fluid_inv_rho_.data(), fluid_temperature_.data(), f.size(), enthalpy_rate_.data());
+                 fluid_inv_rho_.data(), fluid_temperature_.data(), f.size(), f.enthalpy_rate.data());
 }
 
 template <class Kernel, int D, bool Periodic>
 void PhasedStepper<Kernel, D, Periodic>::heat_mold(Domain& dm) {
-  const WallParticles& w = dm.walls;
-  const size_t nw = w.size();
-  double heat = 0.0;
   MoldColumns& mold = dm.mold;
-#pragma omp parallel for schedule(static) reduction(+ : heat) if (nw > 4096)
-  for (size_t k = 0; k < nw; ++k) {
-    heat += wall_power_[k] * dm.dt;
-    mold.gather(k, wall_power_[k], dm.dt);
-  }
-  mold.add_heat(heat);
-  mold.gathered_time(dm.dt);
-  if (mold.due()) mold.put_in(w.area);
+  mold.take_step(dm.dt);
+  if (mold.due()) mold.put_in(dm.walls.area);
 }
 
 /// The colour gradient of each fluid particle at time n, for the shift after the drift
@@ -675,7 +693,7 @@ auto PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) -> WallTally {
       return;
     }
     if (thermal_) {
-      f.enthalpy[i] += dt * enthalpy_rate_[i];
+      f.enthalpy[i] += dt * f.enthalpy_rate[i];
       if (held_[i]) {  // frozen: held fixed; its density still follows Eq. (6)
         f.v_half[i] = Vec3::Zero();
         f.rho_half[i] = f.rho[i] + half * f.drho[i];

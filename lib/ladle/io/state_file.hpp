@@ -27,8 +27,9 @@
 namespace ladle {
 
 // 2: no copies of the last step's rates; 3: the air model's bubbles; 4: the deepest wall contact;
-// 5: the orifice vents' areas and air let out; 6: the energy equation's enthalpy and mold columns
-inline constexpr std::uint32_t kStateFileVersion = 6;
+// 5: the orifice vents' areas and air let out; 6: the energy equation's enthalpy and mold columns;
+// 7: its held rates (dH/dt per particle, the mold's heat flows) and the next heat step's time
+inline constexpr std::uint32_t kStateFileVersion = 7;
 
 /// A state file that cannot be used: missing, truncated, damaged or of another version.
 struct StateFileError : std::runtime_error {

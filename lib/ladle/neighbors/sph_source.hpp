@@ -22,7 +22,7 @@ struct SphSource {
   const std::uint8_t* active = nullptr;         ///< may be null (all active)
   const Real* inv_rho = nullptr;                ///< 1 / rho, for the fused rate loop
   const Real* p_rho2 = nullptr;                 ///< p / rho^2, for the fused rate loop
-  // The energy equation's fields (the fused loop's Thermal instance reads them).
+  // The energy equation's fields (the fused loop's heat instances read them).
   const Real* temperature = nullptr;            ///< K
   const Real* conductivity = nullptr;           ///< W/(m K); 0 = takes no part in the conduction
   const Real* viscosity = nullptr;              ///< Pa s, per particle (it rises with the solid fraction)

@@ -37,7 +37,10 @@ void FluidParticles::resize(size_t n) {
   m.resize(n, 0.0);
   if (with_strain) strain.resize(n, {0, 0, 0, 0, 0, 0});
   id.resize(n, -1);
-  if (with_enthalpy) enthalpy.resize(n, 0.0);
+  if (with_enthalpy) {
+    enthalpy.resize(n, 0.0);
+    enthalpy_rate.resize(n, 0.0);
+  }
   if (!copy.empty()) copy.resize(n, 0);
 }
 
@@ -57,7 +60,7 @@ size_t FluidParticles::push(const Vec3& pos, const Vec3& vel, Real density, Real
 size_t FluidParticles::memory_bytes() const {
   size_t b = 0;
   for (auto* f : {&x, &v, &v_half, &a, &scratch_vec_}) b += f->capacity() * sizeof(Vec3);
-  for (auto* f : {&rho, &rho_half, &drho, &p, &m, &enthalpy, &scratch_real_}) b += f->capacity() * sizeof(Real);
+  for (auto* f : {&rho, &rho_half, &drho, &p, &m, &enthalpy, &enthalpy_rate, &scratch_real_}) b += f->capacity() * sizeof(Real);
   b += strain.capacity() * sizeof(strain[0]);
   b += (id.capacity() + scratch_id_.capacity()) * sizeof(std::int64_t);
   b += copy.capacity() + scratch_copy_.capacity();
@@ -66,7 +69,7 @@ size_t FluidParticles::memory_bytes() const {
 
 void FluidParticles::shrink_to_fit() {
   for (auto* f : {&x, &v, &v_half, &a}) f->shrink_to_fit();
-  for (auto* f : {&rho, &rho_half, &drho, &p, &m, &enthalpy}) f->shrink_to_fit();
+  for (auto* f : {&rho, &rho_half, &drho, &p, &m, &enthalpy, &enthalpy_rate}) f->shrink_to_fit();
   strain.shrink_to_fit();
   id.shrink_to_fit();
 }
@@ -83,7 +86,10 @@ void FluidParticles::swap_remove(size_t i) {
   remove_at(m, i);
   if (with_strain) remove_at(strain, i);
   remove_at(id, i);
-  if (with_enthalpy) remove_at(enthalpy, i);
+  if (with_enthalpy) {
+    remove_at(enthalpy, i);
+    remove_at(enthalpy_rate, i);
+  }
   if (!copy.empty()) remove_at(copy, i);
 }
 
@@ -106,7 +112,10 @@ void FluidParticles::permute(const std::vector<std::uint32_t>& order, const Thre
     apply(drho, order, scratch_real_, split);
     apply(m, order, scratch_real_, split);
     apply(id, order, scratch_id_, split);
-    if (with_enthalpy) apply(enthalpy, order, scratch_real_, split);
+    if (with_enthalpy) {
+      apply(enthalpy, order, scratch_real_, split);
+      apply(enthalpy_rate, order, scratch_real_, split);
+    }
     if (!copy.empty()) apply(copy, order, scratch_copy_, split);
   }
 }

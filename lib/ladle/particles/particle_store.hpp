@@ -36,13 +36,17 @@ struct FluidParticles {
   /// J/kg, specific enthalpy at time n (the energy equation only; otherwise empty): temperature
   /// and solid fraction follow from it (thermal/enthalpy_curve.hpp).
   std::vector<Real> enthalpy;
+  /// J/(kg s), dH/dt of the last heat step (conduction and loss to the mold), held over the
+  /// steps of one heat interval (integrate/stepper.cpp); with `enthalpy` only. A new particle
+  /// starts at 0 until the next heat step.
+  std::vector<Real> enthalpy_rate;
   /// With several ranks, during a step only: 1 for a halo copy of another rank's particle
   /// (parallel/mpi_exchange.hpp). Empty between steps and on one rank, so that the serial
   /// step, the snapshots and the checkpoints never see it.
   std::vector<std::uint8_t> copy;
   /// Whether `strain` is kept (the strain-rate viscosity model only); otherwise it stays empty.
   bool with_strain = true;
-  /// Whether `enthalpy` is kept (`[thermal] model = "enthalpy"`).
+  /// Whether `enthalpy` and `enthalpy_rate` are kept (`[thermal] model = "enthalpy"`).
   bool with_enthalpy = false;
 
   size_t size() const { return x.size(); }

@@ -38,7 +38,7 @@ struct SphTargets {
   const Real* p = nullptr;
   const Real* m = nullptr;
   const std::uint8_t* active = nullptr;  ///< skip targets with 0 (inactive ghosts)
-  // The energy equation (the fused loop's Thermal instance): as in SphSource.
+  // The energy equation (the fused loop's heat instances): as in SphSource.
   const Real* temperature = nullptr;
   const Real* conductivity = nullptr;
   const Real* viscosity = nullptr;
@@ -176,6 +176,11 @@ void acceleration(const Kernel& kernel, const SphTargets& t, const std::array<Re
 }
 
 
+/// What the fused loop's pairs carry beyond the isothermal terms: nothing (the isothermal
+/// step), each particle's viscosity (the energy equation between its heat steps), or the
+/// viscosity and Eq. (T3)'s conduction (the energy equation's heat steps).
+enum class PairHeat { None, Viscosity, Conduction };
+
 /// Per-thread scratch of fused_rates: the real neighbours of one target from every source,
 /// packed field by field, so that one SIMD loop runs over whole vectors with unit-stride loads
 /// (per-source lists, short in a fill, left most pairs to a scalar remainder and gathered every
@@ -216,12 +221,13 @@ struct PackedPairs {
 /// added in double to the wall terms; positions and the time integration stay double.
 /// docs/architecture.md gives the error this leaves (tests/physics: FluidRates.MixedPrecision*).
 /// Targets are split among the threads by `partition`, which records the threads' times.
-/// Thermal: the energy equation's instance, which also writes dH/dt (J/(kg s)) of the conduction,
-/// Eq. (T3) of physics/heat_conduction.hpp, to `dh_out`, and takes Morris's viscosity per
-/// particle, (mu_i + mu_j) in place of 2 mu (targets and sources carry temperature,
-/// conductivity and viscosity). The conduction shares the Morris term's
-/// m_j x_ij . grad W / (rho_i rho_j (r^2 + eta^2)).
-template <int D, bool Periodic, class Kernel, size_t NS, class P = double, bool Thermal = false>
+/// Heat: the energy equation's instances. Both take Morris's viscosity per particle,
+/// (mu_i + mu_j) in place of 2 mu (targets and sources carry it). `Conduction` also writes
+/// dH/dt (J/(kg s)) of the conduction, Eq. (T3) of physics/heat_conduction.hpp, to `dh_out`
+/// (targets and sources carry temperature and conductivity); it shares the Morris term's
+/// m_j x_ij . grad W / (rho_i rho_j (r^2 + eta^2)). The solver runs it once per heat interval
+/// and `Viscosity` on the steps between (integrate/stepper.cpp).
+template <int D, bool Periodic, class Kernel, size_t NS, class P = double, PairHeat Heat = PairHeat::None>
 void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t end,
                  const std::array<SphSource, NS>& sources, const CellGrid* wall_grid, const Vec3* wall_x,
                  const MomentumParameters& mp, DensityDiffusion diffusion, Real* drho_out, Vec3* a_out,
@@ -233,6 +239,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
 #else
   constexpr size_t kLanes = 32 / sizeof(P);
 #endif
+  constexpr bool kViscosity = Heat != PairHeat::None, kConduction = Heat == PairHeat::Conduction;
   const double support = kernel.support(), support2 = support * support;
   const double r0_2 = mp.lj.r0 * mp.lj.r0;
   // The pair terms' constants, in the pair loop's precision.
@@ -285,8 +292,8 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       const double inv_rhoi = 1.0 / rhoi;
       const double pi_r2 = t.p[i] / (rhoi * rhoi);
       double mui = 0.0, ki = 0.0, ti = 0.0, dh = 0.0;
-      if constexpr (Thermal) {
-        mui = t.viscosity[i];
+      if constexpr (kViscosity) mui = t.viscosity[i];
+      if constexpr (kConduction) {
         ki = t.conductivity[i];
         ti = t.temperature[i];
       }
@@ -355,7 +362,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
           pprho2[q] = P(sprho2[j]);
           prd[q] = P(srho[j] - rhoi + drho_hydro);
         }
-        if constexpr (Thermal) {
+        if constexpr (kConduction) {
           P *pmu = pk.mu_sum.data() + packed, *pks = pk.k_sum.data() + packed, *pkt = pk.k_t.data() + packed;
           const double *smu = s.viscosity, *sk = s.conductivity, *st = s.temperature;
 #pragma omp simd
@@ -365,6 +372,11 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
             pks[q] = P(ki + sk[j]);  // > 0: the target (fluid) conducts
             pkt[q] = P(4.0 * ki * sk[j] * (ti - st[j]));
           }
+        } else if constexpr (kViscosity) {
+          P* pmu = pk.mu_sum.data() + packed;
+          const double* smu = s.viscosity;
+#pragma omp simd
+          for (size_t q = 0; q < count; ++q) pmu[q] = P(mui + smu[nbp[q]]);
         }
         packed += count;
       }
@@ -378,8 +390,9 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
         pk.rho[packed] = P(rhoi);
         pk.inv_rho[packed] = P(inv_rhoi);
         pk.p_rho2[packed] = pk.rho_diff[packed] = P(0);
-        if constexpr (Thermal) {
-          pk.mu_sum[packed] = pk.k_t[packed] = P(0);
+        if constexpr (kViscosity) pk.mu_sum[packed] = P(0);
+        if constexpr (kConduction) {
+          pk.k_t[packed] = P(0);
           pk.k_sum[packed] = P(1);
         }
       }
@@ -409,7 +422,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
               xv += dd2 * vij2;
             }
             P inv_r2e, inv_r2e_k = P(0);
-            if constexpr (Thermal) {  // one division for 1/(r^2 + eta^2) and Eq. (T3)'s 1/(k_i + k_j)
+            if constexpr (kConduction) {  // one division for 1/(r^2 + eta^2) and Eq. (T3)'s 1/(k_i + k_j)
               const P ks = pks[q];
               inv_r2e_k = P(1) / ((r2 + eta2_p) * ks);
               inv_r2e = ks * inv_r2e_k;
@@ -425,11 +438,13 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
             const P pi_ij = xv < P(0) ? av : P(0);
             const P fp = mj * (pi_r2_p + pprho2[q] + pi_ij);
             P fv;
-            if constexpr (Thermal) {
+            if constexpr (kConduction) {
               // m_j x_ij . grad W / (rho_i rho_j): Morris's and Eq. (T3)'s common factor.
               const P common = mj * dg * inv_rhoi_p * inv_rhoj;
               fv = pmu[q] * common * inv_r2e;
               vdh += pkt[q] * common * inv_r2e_k;
+            } else if constexpr (kViscosity) {
+              fv = pmu[q] * mj * dg * inv_r2e * inv_rhoi_p * inv_rhoj;
             } else {
               fv = mj * two_mu_p * dg * inv_r2e * inv_rhoi_p * inv_rhoj;  // Morris et al. (1997)
             }
@@ -466,7 +481,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       }
       drho_out[i] = drho + diffusion.coefficient * diffuse;
       a_out[i] = Vec3(mp.gravity[0] + acc0, mp.gravity[1] + acc1, mp.gravity[2] + acc2);
-      if constexpr (Thermal) dh_out[i] = dh;
+      if constexpr (kConduction) dh_out[i] = dh;
     }
     partition.record(thread, team, omp_get_wtime() - start);
   }

@@ -7,7 +7,7 @@
 /// hydrodynamics", J. Comput. Phys. 148, 227-264: Brookshaw's Laplacian with the harmonic mean
 /// of the conductivities, exact in flux across a jump of k):
 ///   dH_i/dt = sum_j m_j / (rho_i rho_j) 4 k_i k_j / (k_i + k_j) (T_i - T_j) x_ij . grad_i W_ij / (r_ij^2 + eta^2)
-/// Computed in the fused rate loop (physics/fluid_rates.hpp, its Thermal instance, which packs
+/// Computed in the fused rate loop (physics/fluid_rates.hpp, its Conduction instance, which packs
 /// k_i + k_j and 4 k_i k_j (T_i - T_j) per pair and divides once for 1/(r^2 + eta^2) and
 /// 1/(k_i + k_j)). Ghosts take no part (k = 0): the wall is adiabatic to the conduction, and
 /// the heat leaves through Eq. (T4).

@@ -8,6 +8,7 @@ namespace ladle {
 MoldColumns::MoldColumns(const ThermalSettings& t, size_t walls)
     : fixed_(t.mold_model == MoldThermal::FixedTemperature), walls_(walls), initial_(t.mold_temperature) {
   h_eff_ = t.heat_transfer_coefficient;
+  power_.assign(walls, 0.0);
   if (fixed_) return;
   k_ = t.mold_conductivity;
   rho_c_ = t.mold_density * t.mold_specific_heat;
@@ -18,6 +19,17 @@ MoldColumns::MoldColumns(const ThermalSettings& t, size_t walls)
   temperature_.assign(walls * kCells, initial_);
   touched_.assign(walls, 0);
   pending_.assign(walls, 0.0);
+}
+
+void MoldColumns::take_step(Real dt) {
+  Real heat = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : heat) if (walls_ > 4096)
+  for (size_t w = 0; w < walls_; ++w) {
+    heat += power_[w] * dt;
+    if (!fixed_ && power_[w] != 0) pending_[w] += power_[w] * dt;
+  }
+  heat_taken_ += heat;
+  pending_time_ += dt;
 }
 
 void MoldColumns::put_in(const std::vector<Real>& area) {
@@ -58,6 +70,7 @@ void MoldColumns::advance(size_t w, Real q, Real dt) {
 
 void MoldColumns::write_state(StateWriter& out) const {
   out.put(heat_taken_);
+  out.put_vector(power_);
   if (fixed_) return;
   out.put(pending_time_);
   out.put_vector(pending_);
@@ -71,6 +84,8 @@ void MoldColumns::write_state(StateWriter& out) const {
 
 void MoldColumns::read_state(StateReader& in) {
   heat_taken_ = in.get<Real>();
+  in.get_vector(power_);
+  if (power_.size() != walls_) throw StateFileError("mold heat flows of another number of walls");
   if (fixed_) return;
   pending_time_ = in.get<Real>();
   in.get_vector(pending_);

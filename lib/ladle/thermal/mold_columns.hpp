@@ -51,18 +51,20 @@ class MoldColumns {
   /// flux. The metal sees the mold's face of the last put_in, at most kInterval old (the
   /// first cell's own time, d0^2 / alpha_m, is 4e-4 s).
   static constexpr Real kInterval = 1e-3;
-  void gather(size_t w, Real power, Real dt) {
-    if (!fixed_ && power != 0) pending_[w] += power * dt;
-  }
-  void gathered_time(Real dt) { pending_time_ += dt; }
+  /// The heat flow (W; 2D: W/m) into wall w of Eq. (T4), set at each heat step of the solver
+  /// and held over its heat interval, as the metal holds its rates (integrate/stepper.cpp).
+  void hold_power(size_t w, Real power) { power_[w] = power; }
+  Real held_power(size_t w) const { return power_[w]; }
+  /// A solver step of dt under the held powers: the heat taken, and each column's gathered heat.
+  void take_step(Real dt);
   bool due() const { return !fixed_ && pending_time_ >= kInterval; }
   void put_in(const std::vector<Real>& area);
   /// The heat the mold has taken up since the start, J (2D: J/m), over every column.
   Real heat_taken() const { return heat_taken_; }
-  void add_heat(Real joules) { heat_taken_ += joules; }
   bool fixed() const { return fixed_; }
 
-  /// The touched columns' temperatures (a column no metal reached is at the initial one).
+  /// The held powers and the touched columns' temperatures (a column no metal reached is at
+  /// the initial one).
   void write_state(StateWriter& out) const;
   void read_state(StateReader& in);
 
@@ -73,6 +75,7 @@ class MoldColumns {
   std::vector<Real> dz_;           ///< cell thicknesses, m
   std::vector<Real> temperature_;  ///< walls x kCells, K (allocated for touched columns' use)
   std::vector<std::uint8_t> touched_;
+  std::vector<Real> power_;    ///< W (2D: W/m) per wall, held since the last heat step
   std::vector<Real> pending_;  ///< J (2D: J/m) gathered per wall since the last put_in
   Real pending_time_ = 0;
   Real heat_taken_ = 0;
