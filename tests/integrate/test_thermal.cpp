@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ladle/core/materials.hpp"
 #include "ladle/integrate/simulation.hpp"
 #include "support/box_case.hpp"
 
@@ -191,12 +192,7 @@ TEST(Thermal, HeatStepsAgreeWithEveryStep) {
   auto cooled = [](double interval, double& mold_heat, long long& steps) {
     Scene sc = box_scene(2, 1e-3, Vec3(0.02, 0.02, 0), 0.01, 0, 9.81, 10.0);
     ThermalSettings& t = sc.s.thermal;
-    t.specific_heat = 963;
-    t.conductivity_liquid = 80;
-    t.conductivity_solid = 151;
-    t.latent_heat = 389e3;
-    t.liquidus = 886.15;
-    t.solidus = 830.15;
+    set_metal(t, material_properties(MaterialPreset::A356));
     t.initial_temperature = 973.15;
     t.mold_temperature = 573.15;
     t.heat_transfer_coefficient = 2000;

@@ -11,15 +11,7 @@ using namespace ladle;
 namespace {
 ThermalSettings a356() {
   ThermalSettings t;
-  const MaterialProperties& m = material_properties(MaterialPreset::A356);
-  t.model = ThermalModel::Enthalpy;
-  t.specific_heat = m.specific_heat;
-  t.conductivity_liquid = m.conductivity_liquid;
-  t.conductivity_solid = m.conductivity_solid;
-  t.latent_heat = m.latent_heat;
-  t.liquidus = m.liquidus;
-  t.solidus = m.solidus;
-  t.coherency = m.coherency;
+  set_metal(t, material_properties(MaterialPreset::A356));
   return t;
 }
 }  // namespace

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "ladle/core/materials.hpp"
 #include "ladle/integrate/simulation.hpp"
 #include "ladle/neighbors/cell_grid.hpp"
 #include "support/box_case.hpp"
@@ -81,13 +82,7 @@ Built build_case(const BenchCase& c, PairPrecision precision, bool thermal) {
   // sand mold (semi-infinite columns), its cost against the isothermal step's.
   if (thermal) {
     ThermalSettings& t = s.thermal;
-    t.model = ThermalModel::Enthalpy;
-    t.specific_heat = 963;
-    t.conductivity_liquid = 80;
-    t.conductivity_solid = 151;
-    t.latent_heat = 389e3;
-    t.liquidus = 886.15;
-    t.solidus = 830.15;
+    set_metal(t, material_properties(MaterialPreset::A356));
     t.initial_temperature = t.pour_temperature = 973.15;
     t.mold_model = MoldThermal::SemiInfinite;
   }

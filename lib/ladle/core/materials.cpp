@@ -32,4 +32,15 @@ const MaterialProperties& material_properties(MaterialPreset preset) {
   throw std::logic_error("no material preset " + std::to_string(int(preset)));
 }
 
+void set_metal(ThermalSettings& t, const MaterialProperties& m) {
+  t.model = m.thermal;
+  t.specific_heat = m.specific_heat;
+  t.conductivity_liquid = m.conductivity_liquid;
+  t.conductivity_solid = m.conductivity_solid;
+  t.latent_heat = m.latent_heat;
+  t.liquidus = m.liquidus;
+  t.solidus = m.solidus;
+  t.coherency = m.coherency;
+}
+
 }  // namespace ladle

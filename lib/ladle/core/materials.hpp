@@ -29,5 +29,9 @@ struct MaterialProperties {
 /// Every preset, water first (the default material).
 std::span<const MaterialProperties> material_presets();
 const MaterialProperties& material_properties(MaterialPreset preset);
+/// The metal's own values into `t` (the energy equation's model, specific heat, conductivities,
+/// latent heat, liquidus, solidus, coherency), for settings built in code (the benchmark, the
+/// tests); the mold, the temperatures and the pour are left as they are.
+void set_metal(ThermalSettings& t, const MaterialProperties& m);
 
 }  // namespace ladle
