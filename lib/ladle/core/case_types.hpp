@@ -211,7 +211,7 @@ struct ThermalSettings {
   Real mold_specific_heat = 900.0;    ///< J/(kg K)
   /// s: the energy equation's rates (conduction, loss to the mold) are computed once per heat
   /// interval and held over its steps; 0 computes them every step. Not a case key: the
-  /// solver's choice (at most a tenth of the metal's diffusion time h^2 / alpha), kept here so
+  /// solver's choice (capped at a tenth of rho c h^2 / k and of rho c dx / h), kept here so
   /// that the tests can compare it with every step (integrate/stepper.cpp, "heat steps").
   Real heat_interval = 1e-3;
 

@@ -59,9 +59,11 @@ constexpr double kWholeWetShare = 0.9;
 /// (FluidParticles::enthalpy_rate) and in the mold (MoldColumns::hold_power), so that both
 /// sides move the same heat. The step is set by the sound (about 1e-5 to 1e-4 s) and the heat
 /// moves on the scale of h^2 / alpha (0.05 s for A356 at h = 1.3 mm): holding the rates for
-/// a millisecond is forward Euler with that step, stable and within a per cent or so of every
-/// step (tests/integrate/test_thermal.cpp, Thermal.HeatStepsAgreeWithEveryStep), for a fifth
-/// of the cost. The interval is ThermalSettings::heat_interval (1 ms), at most a tenth of
+/// a millisecond is forward Euler with that step, well inside its limit: a pool of A356 over a
+/// die cools within 0.011 % of its drop of every step's (tests/integrate/test_thermal.cpp,
+/// Thermal.HeatStepsAgreeWithEveryStep), and the energy equation's cost falls from +18 to +20 %
+/// of the step to +5 to +8 % (docs/performance.md). The interval is
+/// ThermalSettings::heat_interval (1 ms), at most a tenth of
 /// rho c h^2 / k (the conduction's explicit limit, Cleary & Monaghan 1999) and of
 /// rho c dx / h (a wall row's cooling time); the viscosity and the held state still follow
 /// each step's enthalpy.

@@ -54,7 +54,6 @@ class MoldColumns {
   /// The heat flow (W; 2D: W/m) into wall w of Eq. (T4), set at each heat step of the solver
   /// and held over its heat interval, as the metal holds its rates (integrate/stepper.cpp).
   void hold_power(size_t w, Real power) { power_[w] = power; }
-  Real held_power(size_t w) const { return power_[w]; }
   /// A solver step of dt under the held powers: the heat taken, and each column's gathered heat.
   void take_step(Real dt);
   bool due() const { return !fixed_ && pending_time_ >= kInterval; }
