@@ -5,7 +5,12 @@
 //    (|x| <= 5 mm, the jet) and beside the stem (10 <= |x| <= 25 mm, the rising level);
 //  - the level in the side bands 30 <= |x| <= 45 mm, as band fluid area / band width
 //    (no voids assumed), and when it passes y = 54 mm and y = 130 mm;
-//  - the speed at the top of the mound over the gate (mean of the 3 highest particles, |x| <= 5 mm).
+//  - the speed at the top of the mound over the gate (mean of the 3 highest particles, |x| <= 5 mm);
+//  - with the air model (run/bubbles.csv), the two lower pores (issue 15's target: each keeps
+//    at least 90 % of its air at closure until 0.43 s): on each side of the jet, the largest
+//    bubble under the bar (centroid y < 54 mm) of at least 300 dx^2, from the first snapshot
+//    that has one; its air mass, area and gauge pressure then and at the last snapshot, and the
+//    least air it held in between, as shares of the first.
 // Prints JSON on stdout.
 #include <algorithm>
 #include <cmath>
@@ -13,10 +18,46 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ladle/analysis/bubble_table.hpp"
 #include "ladle/io/case_config.hpp"
 #include "ladle/io/point_cloud.hpp"
 
 using namespace ladle;
+
+namespace {
+
+/// The lower pore on one side (`left`: x < 0) from the solver's bubbles; null when none closed.
+nlohmann::json lower_pore(const std::vector<analysis::SolverBubble>& bubbles, bool left, double dx,
+                          double atmosphere) {
+  const double bar = 0.054, least_area = 300 * dx * dx;
+  // Per snapshot time, the side's largest bubble under the bar.
+  std::vector<const analysis::SolverBubble*> largest;
+  for (const auto& b : bubbles) {
+    if (b.centroid.y() >= bar || (b.centroid.x() < 0) != left || b.volume < least_area) continue;
+    if (!largest.empty() && std::abs(largest.back()->time - b.time) < 1e-9) {
+      if (b.volume > largest.back()->volume) largest.back() = &b;
+    } else {
+      largest.push_back(&b);
+    }
+  }
+  if (largest.empty()) return nullptr;
+  const auto& first = *largest.front();
+  const auto& last = *largest.back();
+  double least_air = 1;
+  for (const auto* b : largest) least_air = std::min(least_air, b->air_mass / first.air_mass);
+  auto state = [&](const analysis::SolverBubble& b) {
+    return nlohmann::json{{"time_s", b.time},          {"id", b.id},
+                          {"area_m2", b.volume},       {"air_mass_kg_per_m", b.air_mass},
+                          {"gauge_pressure_Pa", b.pressure - atmosphere}, {"centroid_m", {b.centroid.x(), b.centroid.y()}}};
+  };
+  return {{"first", state(first)},
+          {"last", state(last)},
+          {"air_kept_at_last", last.air_mass / first.air_mass},
+          {"area_kept_at_last", last.volume / first.volume},
+          {"least_air_kept", least_air}};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -63,6 +104,12 @@ int main(int argc, char** argv) {
   j["side_level_reaches_54mm_s"] = level_54;
   j["side_level_reaches_130mm_s"] = level_130;
   j["series"] = levels;
+  const auto bubbles = analysis::read_bubbles_csv(c.run_dir() / "bubbles.csv");
+  if (!bubbles.empty() && c.dimension == 2) {
+    const double atmosphere = c.air.atmospheric_pressure;
+    j["lower_pores"] = {{"left", lower_pore(bubbles, true, dx, atmosphere)},
+                        {"right", lower_pore(bubbles, false, dx, atmosphere)}};
+  }
   std::printf("%s\n", j.dump(2).c_str());
   return 0;
 }
