@@ -58,3 +58,22 @@ TEST(BubbleTable, MalformedLinesNameTheLine) {
   fs::remove(p);
   fs::remove(q);
 }
+
+TEST(BubbleTable, LargestPerSnapshotFollowsAPoreThroughNewIds) {
+  // The pore on the left (x < 0) vents and closes again as bubble 5; a small pocket beside it
+  // and a larger bubble on the right are not it.
+  std::vector<SolverBubble> b = {
+      {0.1, 1, 2.0e-3, 101325, 2.4e-3, Vec3(-0.02, 0.02, 0)},  {0.1, 2, 1.0e-4, 101325, 1e-4, Vec3(-0.04, 0.02, 0)},
+      {0.1, 3, 5.0e-3, 101325, 6e-3, Vec3(0.02, 0.02, 0)},     {0.2, 2, 1.0e-4, 101325, 1e-4, Vec3(-0.04, 0.02, 0)},
+      {0.2, 5, 1.9e-3, 102000, 2.3e-3, Vec3(-0.02, 0.02, 0)},  {0.3, 3, 5.0e-3, 101325, 6e-3, Vec3(0.02, 0.02, 0)},
+      {0.4, 5, 1.8e-3, 103000, 2.3e-3, Vec3(-0.021, 0.02, 0)},
+  };
+  const auto left = largest_per_snapshot(b, [](const SolverBubble& s) { return s.centroid.x() < 0; });
+  ASSERT_EQ(left.size(), 3u) << "0.1, 0.2 and 0.4 s: none on the left at 0.3 s";
+  EXPECT_EQ(left[0].id, 1);
+  EXPECT_EQ(left[1].id, 5);
+  EXPECT_DOUBLE_EQ(left[1].time, 0.2);
+  EXPECT_EQ(left[2].id, 5);
+  EXPECT_DOUBLE_EQ(left[2].time, 0.4);
+  EXPECT_TRUE(largest_per_snapshot(b, [](const SolverBubble& s) { return s.volume > 1; }).empty());
+}

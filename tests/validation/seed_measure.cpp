@@ -30,21 +30,14 @@ namespace {
 nlohmann::json lower_pore(const std::vector<analysis::SolverBubble>& bubbles, bool left, double dx,
                           double atmosphere) {
   const double bar = 0.054, least_area = 300 * dx * dx;
-  // Per snapshot time, the side's largest bubble under the bar.
-  std::vector<const analysis::SolverBubble*> largest;
-  for (const auto& b : bubbles) {
-    if (b.centroid.y() >= bar || (b.centroid.x() < 0) != left || b.volume < least_area) continue;
-    if (!largest.empty() && std::abs(largest.back()->time - b.time) < 1e-9) {
-      if (b.volume > largest.back()->volume) largest.back() = &b;
-    } else {
-      largest.push_back(&b);
-    }
-  }
+  const auto largest = analysis::largest_per_snapshot(bubbles, [&](const analysis::SolverBubble& b) {
+    return b.centroid.y() < bar && (b.centroid.x() < 0) == left && b.volume >= least_area;
+  });
   if (largest.empty()) return nullptr;
-  const auto& first = *largest.front();
-  const auto& last = *largest.back();
+  const auto& first = largest.front();
+  const auto& last = largest.back();
   double least_air = 1;
-  for (const auto* b : largest) least_air = std::min(least_air, b->air_mass / first.air_mass);
+  for (const auto& b : largest) least_air = std::min(least_air, b.air_mass / first.air_mass);
   auto state = [&](const analysis::SolverBubble& b) {
     return nlohmann::json{{"time_s", b.time},          {"id", b.id},
                           {"area_m2", b.volume},       {"air_mass_kg_per_m", b.air_mass},

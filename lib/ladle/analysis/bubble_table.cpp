@@ -54,6 +54,20 @@ std::vector<SolverBubble> read_bubbles_csv(const std::filesystem::path& file) {
   return out;
 }
 
+std::vector<SolverBubble> largest_per_snapshot(const std::vector<SolverBubble>& bubbles,
+                                               const std::function<bool(const SolverBubble&)>& select) {
+  std::vector<SolverBubble> out;
+  for (const SolverBubble& b : bubbles) {
+    if (!select(b)) continue;
+    if (!out.empty() && std::abs(out.back().time - b.time) < 1e-9) {
+      if (b.volume > out.back().volume) out.back() = b;
+    } else {
+      out.push_back(b);
+    }
+  }
+  return out;
+}
+
 const SolverBubble* bubble_of_pore(const std::vector<SolverBubble>& bubbles, double time, const Region& pore) {
   const SolverBubble* best = nullptr;
   double best_d2 = 0;

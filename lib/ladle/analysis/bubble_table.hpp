@@ -4,6 +4,7 @@
 /// snapshot is matched with the bubble whose centroid lies in its bounding box, so the pore
 /// report gives the air's pressure and mass beside the pore's shape.
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "ladle/core/types.hpp"
@@ -23,6 +24,12 @@ struct SolverBubble {
 /// The snapshot rows (event empty) of bubbles.csv; none when the file is missing (a run with
 /// [air] model = "none"). A malformed line is an InputError naming the file and the line.
 std::vector<SolverBubble> read_bubbles_csv(const std::filesystem::path& file);
+
+/// One pore followed through a run by where it lies, whatever ids the tracker gives it when it
+/// vents and closes again: at each snapshot time of `bubbles` (in file order, which is time
+/// order), the largest bubble by volume that `select` accepts; snapshots with none are skipped.
+std::vector<SolverBubble> largest_per_snapshot(const std::vector<SolverBubble>& bubbles,
+                                               const std::function<bool(const SolverBubble&)>& select);
 
 /// The bubble of `bubbles` at `time` (to 1e-9 s) whose centroid lies in `pore`'s bounding box,
 /// the one nearest the pore's centroid when several do; null when none.
