@@ -35,6 +35,7 @@
 #include <thread>
 #include <vector>
 
+#include "ladle/integrate/stepper.hpp"
 #include "scenarios.hpp"
 
 using namespace ladle;
@@ -74,23 +75,27 @@ TEST(Fluidity, FlowLengthGrowsWithSuperheatAndStopsNoSoonerThanTheWallAllows) {
   }
   // Two pours at a time, one thread each: a 2D channel of a few thousand particles gains little
   // from a second thread (ctest runs two tests side by side as well).
-  // A pour that throws (the solver's guard) is a failure with its message, not an abort: the
-  // other thread is joined first.
+  // A pour that throws is a failure with its message, not an abort: the other thread is joined
+  // first. Only the instability guard's stop is a draw (below); any other error fails.
   std::atomic<size_t> next{0};
-  std::vector<std::string> errors(runs.size());
+  std::vector<std::string> errors(runs.size()), other_errors(runs.size());
   auto worker = [&] {
     omp_set_num_threads(1);
     for (size_t k; (k = next++) < runs.size();) {
       try {
         run(runs[k]);
-      } catch (const std::exception& e) {
+      } catch (const InstabilityError& e) {
         errors[k] = e.what();
+      } catch (const std::exception& e) {
+        other_errors[k] = e.what();
       }
     }
   };
   std::thread second(worker);
   worker();
   second.join();
+  for (size_t k = 0; k < runs.size(); ++k)
+    ASSERT_TRUE(other_errors[k].empty()) << "superheat " << runs[k].superheat << " K: " << other_errors[k];
   // One pour of the seven may stop on the guard (above); it is left out of the
   // statistics, and said. Two would be a fault, not a draw.
   size_t stopped_by_guard = 0;
