@@ -4,7 +4,11 @@
 // hair off the fused loop's shared 0.1 h gives the same step to rounding).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "ladle/integrate/simulation.hpp"
+#include "ladle/physics/eos_tait.hpp"
 #include "support/box_case.hpp"
 
 using namespace ladle;
@@ -71,4 +75,31 @@ TEST(Stepper, FusedAndTwoPassLoopsAgree) {
     EXPECT_LT(worst, 1e-9 * t.s.dx) << dimension << "D";
     EXPECT_NEAR(fused.time(), two_pass.time(), 1e-15);
   }
+}
+
+// Liquid torn apart: a free block thrown outwards at 2 m/s from its centre. Its density falls
+// under Eq. (6) alone; with the tension floor it stops at the floor's density
+// (physics/eos_tait.hpp), and with tension_limit = "none" it goes on falling.
+TEST(Stepper, TornLiquidIsCarriedAtTheFloorsDensity) {
+  Tank t = dam_break(2);
+  t.box.fluid_lo = Vec3(0.1, 0.05, 0);
+  t.box.fluid_hi = Vec3(0.2, 0.15, 0);
+  t.mesh = test::make_box_particles(t.box);
+  t.s.gravity = Vec3::Zero();
+  auto lowest_density = [&](const SolverSettings& s) {
+    Simulation sim(s, t.mesh, &t.cavity);
+    FluidParticles& f = sim.fluid();
+    const Vec3 centre(0.15, 0.1, 0);
+    for (size_t i = 0; i < f.size(); ++i) f.v[i] = f.v_half[i] = (2.0 / 0.05) * (f.x[i] - centre);
+    for (int k = 0; k < 60; ++k) sim.step();
+    double lowest = s.rho0;
+    for (size_t i = 0; i < f.size(); ++i) lowest = std::min(lowest, f.rho_half[i]);
+    return lowest;
+  };
+  const TaitEos eos(t.s.rho0, t.s.sound_speed, t.s.tension_limit);
+  ASSERT_NEAR(eos.min_density, t.s.rho0 * std::pow(0.9, 1.0 / 7.0), 1e-9);
+  EXPECT_DOUBLE_EQ(lowest_density(t.s), eos.min_density);
+  SolverSettings unbounded = t.s;
+  unbounded.tension_limit = std::numeric_limits<double>::infinity();
+  EXPECT_LT(lowest_density(unbounded), 0.97 * t.s.rho0);
 }

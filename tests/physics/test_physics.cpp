@@ -38,6 +38,13 @@ TEST(TaitEos, TensionFloor) {
   EXPECT_DOUBLE_EQ(floored.pressure(1020.0), unbounded.pressure(1020.0));
   TaitEos no_tension(1000.0, 40.0, 0.0);
   EXPECT_DOUBLE_EQ(no_tension.pressure(999.0), 0.0);
+  // The density carried is floored where the pressure is: below it, torn liquid.
+  EXPECT_NEAR(floored.pressure(floored.min_density), floored.min_pressure, 1e-9 * floored.p0);
+  EXPECT_DOUBLE_EQ(floored.carried(900.0), floored.min_density);
+  EXPECT_DOUBLE_EQ(floored.carried(990.0), 990.0);
+  EXPECT_DOUBLE_EQ(no_tension.carried(999.0), 1000.0);
+  EXPECT_DOUBLE_EQ(unbounded.carried(100.0), 100.0);
+  EXPECT_DOUBLE_EQ(TaitEos(1000.0, 40.0, 2.0).carried(100.0), 100.0);  // a floor under -p0: no density floor
 }
 
 TEST(LennardJones, Equation16) {

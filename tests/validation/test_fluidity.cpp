@@ -6,7 +6,7 @@
 // Where the channel chokes is chaotic: pours 0.1 K apart, or with the heat steps every step
 // instead of every millisecond, stop up to 80 mm apart (at 20 K: 444 to 523 mm over eight such
 // pours, a standard deviation of 28 mm, 6 %; docs/validation.md section 8). One pour a
-// superheat cannot show 20 K of superheat (about +25 mm); so the test pours three, 0.1 K apart,
+// superheat cannot show 20 K of superheat (about +25 mm); so the test pours five, 0.1 K apart,
 // at 20 and at 60 K, and asserts that the mean length grows by more than three standard errors
 // of the difference, from the spread of the pours themselves. 40 K is poured once, reported.
 // Against Flemings' estimate of the flow time (Flemings, Niiyama & Taylor 1961, AFS Trans. 69,
@@ -23,7 +23,7 @@
 // before it enters, which it leaves out (the closest pour stops at 0.55 s against 0.35 s).
 // Flemings' metal is mixed over the section; here the core stays liquid behind a shell that
 // grows from the walls (docs/validation.md section 8 gives the gap).
-// Labelled validation: seven pours of about a minute each, two at a time (one thread each),
+// Labelled validation: eleven pours of about 40 s each, two at a time (one thread each),
 // too slow for the sanitizer build.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -56,17 +56,18 @@ double squared_error(const std::vector<Fluidity>& pours) {
 }
 }  // namespace
 
-// At this size (dx = 2 mm, 4 particles across the channel) the front's first particle can blow
-// up: on an AVX-512 machine, where the sums run in another order, the 60.1 K pour stopped on the
-// instability guard at 0.657 s (particle 148 at the front, under the channel's top wall, 30 %
-// density at 3.6 m/s, and 40 % 22 steps later with the guard widened; 2026-12-21, not found).
-// The case's c0 = 21 m/s is kept: with 40 m/s the growth was lost in the pours' scatter (one
-// 20 K pour ran the whole channel). So the guard stays at the case's 30 %, and one pour of
-// seven may stop on it.
+// At this size (dx = 2 mm, four particles across) droplets break off ahead of the front, and
+// one may end a pour on the instability guard. Two ways are known (docs/validation.md section 8):
+// a torn fragment's density falling under Eq. (6) at the tension floor's pressure (the 60.1 K
+// pour on an AVX-512 machine, 1706 kg/m3 at 0.657 s), which the density floor of
+// physics/eos_tait.hpp ends; and, since then, a lone droplet that rattles between the channel's
+// walls at 7 m/s, compressed 30 % by its ghosts at each bounce (the 60.1 K pour again, at 0.791 s
+// near the channel's end). The second is not mended. So one pour of the eleven may stop on the
+// guard, is left out of the means and said; two fail the test, as does any other error.
 
 TEST(Fluidity, FlowLengthGrowsWithSuperheatAndStopsNoSoonerThanTheWallAllows) {
   std::vector<Fluidity> runs;
-  for (double superheat : {19.9, 20.0, 20.1, 40.0, 59.9, 60.0, 60.1}) {
+  for (double superheat : {19.8, 19.9, 20.0, 20.1, 20.2, 40.0, 59.8, 59.9, 60.0, 60.1, 60.2}) {
     Fluidity r;
     r.case_file = std::string(LADLE_SOURCE_DIR) + "/data/cases/validation/fluidity-2d.toml";
     r.superheat = superheat;
@@ -96,7 +97,7 @@ TEST(Fluidity, FlowLengthGrowsWithSuperheatAndStopsNoSoonerThanTheWallAllows) {
   second.join();
   for (size_t k = 0; k < runs.size(); ++k)
     ASSERT_TRUE(other_errors[k].empty()) << "superheat " << runs[k].superheat << " K: " << other_errors[k];
-  // One pour of the seven may stop on the guard (above); it is left out of the
+  // One pour of the eleven may stop on the guard (above); it is left out of the
   // statistics, and said. Two would be a fault, not a draw.
   size_t stopped_by_guard = 0;
   for (size_t k = 0; k < runs.size(); ++k)

@@ -84,12 +84,16 @@ TEST(Impacts, DamBreakIntoTheCeilingCornerRunsThroughAtAutoSoundSpeed) {
   EXPECT_GT(r.far_wall_reach, 0.125) << "the run-up must reach the ceiling (135 mm) to test the corner impact";
 }
 
-// The same tank at seven times the collapse speed, where a user's dam breaks stopped: the guard
-// trips at the ceiling's corner, and its message asks for a higher sound speed.
-TEST(Impacts, TheCornerImpactTripsTheGuardAtSevenTimesTheCollapseSpeed) {
+// The same tank at seven times the collapse speed, where a user's dam breaks stopped: before the
+// density floor (physics/eos_tait.hpp) the guard tripped here at 0.2125 s in the ceiling's
+// corner (29.9 % density); torn liquid no longer carries the density debt whose recompression
+// spiked there, and the run goes through (docs/validation.md section 6).
+TEST(Impacts, TheCornerImpactRunsThroughAtSevenTimesTheCollapseSpeed) {
   const ImpactRun r = run_impact("impact-2d", 0.200, 0.4, 7.0 * 1.98);
-  EXPECT_NE(r.failure.find("exceeds max_density_deviation"), std::string::npos) << r.failure;
-  EXPECT_NE(r.failure.find("try: a higher [fluid] sound_speed"), std::string::npos) << r.failure;
+  EXPECT_EQ(r.failure, "");
+  EXPECT_NEAR(r.time, r.end_time, 1e-9);
+  EXPECT_EQ(r.leaks, 0u);
+  EXPECT_GT(r.far_wall_reach, 0.125) << "the run-up must reach the ceiling (135 mm) to test the corner impact";
 }
 
 // The 1:10 MARIN tank: the front meets the box at about 0.13 s and the far wall at about 0.17 s.

@@ -698,13 +698,13 @@ auto PhasedStepper<Kernel, D, Periodic>::kick_drift(Domain& dm) -> WallTally {
       f.enthalpy[i] += dt * f.enthalpy_rate[i];
       if (held_[i]) {  // frozen: held fixed; its density still follows Eq. (6)
         f.v_half[i] = Vec3::Zero();
-        f.rho_half[i] = f.rho[i] + half * f.drho[i];
+        f.rho_half[i] = eos_.carried(f.rho[i] + half * f.drho[i]);
         leaving_[i] = 0;
         return;
       }
     }
     f.v_half[i] = f.v[i] + half * f.a[i];
-    f.rho_half[i] = f.rho[i] + half * f.drho[i];
+    f.rho_half[i] = eos_.carried(f.rho[i] + half * f.drho[i]);
     f.x[i] += dt * f.v_half[i];
     if (shifting_) f.x[i] += shift_step(shift_, shift_direction_[i], f.v_half[i].norm(), dt);
     fluid_grid_.wrap_position(f.x[i]);

@@ -8,6 +8,16 @@
 /// Eq. (11) returns a tension of a large fraction of p0 that pulls particles into clumps (the
 /// tensile instability, Swegle et al. 1995) and the step collapses. Real water cavitates near
 /// its vapour pressure instead of pulling harder; the floor plays that part.
+///
+/// Departure, with it: the density that Eq. (6) carries is floored at the floor's density,
+/// rho0 (1 - tension_limit)^(1/7) (2364 kg/m3 for A356 at 0.1, 0.985 rho0). Below it Eq. (11)
+/// gives the floor whatever the density, so a falling density is torn liquid, not stretched:
+/// kept, it is a debt that a fragment must compress back before it pushes on anything, and it
+/// trips the guard. In the fluidity channel at dx = 2 mm a five-particle fragment ahead of the
+/// front, under tension, was pulled into the top wall by the ghosts' mirrored tension while a
+/// pair of it flew apart at 2.3 m/s, and the Lennard-Jones layer threw it back: Eq. (6) took
+/// the density from 2399 to 1706 kg/m3 in 25 steps, at the floor's pressure all along, and the
+/// guard stopped the run (docs/architecture.md, departures).
 #include <cmath>
 #include <limits>
 
@@ -25,7 +35,12 @@ struct TaitEos {
   TaitEos(double reference_density, double sound_speed,
           double tension_limit = std::numeric_limits<double>::infinity())
       : rho0(reference_density), c0(sound_speed), p0(reference_density * sound_speed * sound_speed / gamma),
-        min_pressure(-tension_limit * p0) {}
+        min_pressure(-tension_limit * p0),
+        min_density(tension_limit < 1.0 ? density(min_pressure) : 0.0) {}
+  /// kg/m3: the density of the floor, below which Eq. (6)'s density is not carried (0: none).
+  double min_density = 0.0;
+  /// Eq. (6)'s density, floored at min_density.
+  double carried(double rho) const { return rho < min_density ? min_density : rho; }
 
   double pressure(double rho) const {
     const double r = rho / rho0;
