@@ -88,3 +88,43 @@ TEST(Regions, ThreeDimensionalFilm) {
     EXPECT_EQ(d.count, thick >= 5 ? 1 : 2) << "film of " << thick << " cells";
   }
 }
+
+// The box filters against their definition, cell by cell, on random marks of grids whose sides
+// differ (so that no axis stands in for another), in 2D and 3D: a dilation sets a cell when a
+// marked cell lies within radius along every axis; the opening keeps a dry cell when some
+// (2 radius + 1)-box of dry cells holds it.
+TEST(Regions, BoxFiltersMatchTheirDefinition) {
+  for (int d : {2, 3}) {
+    const Vec3 hi = d == 2 ? Vec3(37 * kCell, 23 * kCell, 0) : Vec3(17 * kCell, 11 * kCell, 13 * kCell);
+    const CavityMask m = box_cavity(Vec3(0, 0, 0), hi, kCell, d);
+    const int nx = m.cells[0], ny = m.cells[1], nz = m.cells[2];
+    std::vector<std::uint8_t> mark(size_t(m.n_cells()));
+    std::uint32_t seed = 12345;
+    for (auto& v : mark) v = ((seed = seed * 1664525u + 1013904223u) >> 28) < 5;  // about 30 % set
+    const int r = 2, kr = d == 3 ? r : 0;
+    auto box_all = [&](int i, int j, int k, auto&& test) {  // test over the box around (i, j, k)
+      for (int c = k - kr; c <= k + kr; ++c)
+        for (int b = j - r; b <= j + r; ++b)
+          for (int a = i - r; a <= i + r; ++a)
+            if (!test(a, b, c)) return false;
+      return true;
+    };
+    auto set = [&](const std::vector<std::uint8_t>& v, int a, int b, int c) {
+      return a >= 0 && b >= 0 && c >= 0 && a < nx && b < ny && c < nz && v[size_t(m.index(a, b, c))];
+    };
+    const std::vector<std::uint8_t> dilated = dilate_cells(m, mark, r), opened = open_dry_cells(m, mark, r);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const bool any = !box_all(i, j, k, [&](int a, int b, int c) { return !set(mark, a, b, c); });
+          bool kept = false;  // some full box of marked cells holds (i, j, k)
+          box_all(i, j, k, [&](int a, int b, int c) {
+            kept = kept || box_all(a, b, c, [&](int p, int q, int s) { return set(mark, p, q, s); });
+            return true;
+          });
+          ASSERT_EQ(dilated[size_t(m.index(i, j, k))] != 0, any) << d << "D at " << i << " " << j << " " << k;
+          ASSERT_EQ(opened[size_t(m.index(i, j, k))] != 0, kept && set(mark, i, j, k))
+              << d << "D at " << i << " " << j << " " << k;
+        }
+  }
+}

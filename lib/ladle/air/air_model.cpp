@@ -208,10 +208,12 @@ void AirModel::build_fields(const std::vector<float>* colour) {
   // The band: the bubble's cells and the cavity cells within 2h, which hold its surface's
   // whole colour transition; the fields reach 2h past it.
   owner.assign(size_t(n), -1);
+#pragma omp parallel for schedule(static) if (n > 65536)
   for (Index c = 0; c < n; ++c)
     if (tags[size_t(c)] >= 0) owner[size_t(c)] = tags[size_t(c)];
   spread(mask_, grid_edge_, set_cells(owner, -1), owner, depth, reach_, -1, [&](Index c) { return mask_.inside[size_t(c)] != 0; });
   std::vector<std::uint8_t> in_band(size_t(n), 0);
+#pragma omp parallel for schedule(static) if (n > 65536)
   for (Index c = 0; c < n; ++c) in_band[size_t(c)] = owner[size_t(c)] >= 0;
   spread(mask_, grid_edge_, set_cells(owner, -1), owner, depth, 2 * reach_ + 1, -1, [](Index) { return true; });
   const Real vc = mask_.cell_volume();
@@ -226,11 +228,13 @@ void AirModel::build_fields(const std::vector<float>* colour) {
     // (Every cavity cell seeds the spread, so that a mold cell takes its nearest one; those
     // outside the band seed no weight.)
     std::vector<int> nearest(size_t(n), -1);
+#pragma omp parallel for schedule(static) if (n > 65536)
     for (Index c = 0; c < n; ++c)
       if (mask_.inside[size_t(c)]) nearest[size_t(c)] = in_band[size_t(c)] ? int(c) : -2;
     std::vector<std::uint8_t> mold_depth(size_t(n), 0);
     spread(mask_, grid_edge_, wall_cells_, nearest, mold_depth, reach_, -1, [&](Index c) { return !mask_.inside[size_t(c)]; });
-    for (int& v : nearest) v = v == -2 ? -1 : v;
+    // (Cells outside the band, -2, seed no weight: the test below skips them as -1.)
+#pragma omp parallel for schedule(static) if (n > 65536)
     for (Index c = 0; c < n; ++c) {
       const int from = nearest[size_t(c)];
       if (from < 0 || owner[size_t(c)] != owner[size_t(from)]) continue;
@@ -246,6 +250,7 @@ void AirModel::build_fields(const std::vector<float>* colour) {
         bubbles[size_t(owner[size_t(c)])].detected_volume += vc * (1.0 - (*colour)[size_t(c)] / corrected(c));
   }
   field_.assign(size_t(n), FieldCell{});
+#pragma omp parallel for schedule(static) if (n > 65536)
   for (Index c = 0; c < n; ++c) field_[size_t(c)].owner = owner[size_t(c)];
   const auto& cells = mask_.cells;
   // The sums change only within 2h of a change of owner, weight or band: elsewhere S_b is the
@@ -271,9 +276,11 @@ void AirModel::build_fields(const std::vector<float>* colour) {
   }
   // ... and only where a cell of non-zero weight is within reach (elsewhere both are exactly 0).
   std::vector<std::uint8_t> weighted(size_t(n), 0);
+#pragma omp parallel for schedule(static) if (n > 65536)
   for (Index c = 0; c < n; ++c) weighted[size_t(c)] = source_weight_[size_t(c)] != 0.0f;
   std::vector<std::uint8_t> compute = dilate_cells(mask_, change, reach_);
   const std::vector<std::uint8_t> near_weight = dilate_cells(mask_, weighted, reach_);
+#pragma omp parallel for schedule(static) if (n > 65536)
   for (Index c = 0; c < n; ++c) compute[size_t(c)] = compute[size_t(c)] && near_weight[size_t(c)];
   sum_fields(owner, compute);
   mark_live_cells();
@@ -389,6 +396,7 @@ void AirModel::sum_fields(const std::vector<int>& owner, const std::vector<std::
 
 void AirModel::mark_live_cells() {
   std::vector<std::uint8_t> live(field_.size(), 0);
+#pragma omp parallel for schedule(static) if (field_.size() > 65536)
   for (size_t c = 0; c < field_.size(); ++c) {
     const FieldCell& f = field_[c];
     live[c] = f.owner >= 0 && (f.s != 0.0f || f.grad[0] != 0.0f || f.grad[1] != 0.0f || f.grad[2] != 0.0f);
@@ -455,23 +463,49 @@ void AirModel::push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a
   if (bubbles.empty() || field_.empty()) return;
   // The fluid, then the inlet layers: they cross the gate steadily (the fluid grows a layer at
   // a time), so the bubbles' volumes see the metal enter smoothly. They are not pushed.
-  const size_t total = n + ni;
+  const size_t total = n + ni, nb = bubbles.size();
   particle_owner_.resize(total);
-  particle_liquid_.resize(total);
   particle_force_.resize(n);
-#pragma omp parallel for schedule(static) if (total > 4096)
-  for (size_t i = 0; i < total; ++i) {
-    Real s = 0;
-    Vec3 f = Vec3::Zero();
-    const bool fluid = i < n;
-    particle_owner_[i] = interpolate(fluid ? x[i] : inlet_x[i - n], &s, &f);
-    particle_liquid_[i] = (fluid ? m[i] / rho[i] : inlet_inside[i - n]) * s;
-    if (fluid) particle_force_[i] = f;
+  // Eq. (A2)'s sums by fixed blocks of particles, each in particle order, then the blocks in
+  // order: the same for every thread count, in one parallel region with the push.
+  constexpr size_t kBlock = 256;
+  const size_t blocks = (total + kBlock - 1) / kBlock;
+  block_liquid_.assign(blocks * nb, 0.0);
+  bubble_liquid_.assign(nb, 0.0);
+  push_gauge_.resize(nb);
+#pragma omp parallel if (total > 4096)
+  {
+#pragma omp for schedule(dynamic, 4)
+    for (size_t blk = 0; blk < blocks; ++blk) {
+      Real* liquid = block_liquid_.data() + blk * nb;
+      for (size_t i = blk * kBlock, end = std::min(total, i + kBlock); i < end; ++i) {
+        Real s = 0;
+        Vec3 f = Vec3::Zero();
+        const bool fluid = i < n;
+        const int b = interpolate(fluid ? x[i] : inlet_x[i - n], &s, &f);
+        particle_owner_[i] = b;
+        if (fluid) particle_force_[i] = f;
+        if (b >= 0) liquid[b] += (fluid ? m[i] / rho[i] : inlet_inside[i - n]) * s;
+      }
+    }
+#pragma omp single
+    {
+      for (size_t blk = 0; blk < blocks; ++blk)
+        for (size_t b = 0; b < nb; ++b) bubble_liquid_[b] += block_liquid_[blk * nb + b];
+      update_bubbles();
+    }
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < n; ++i) {
+      const int b = particle_owner_[i];
+      if (b < 0) continue;
+      a[i] -= (2.0 * push_gauge_[size_t(b)] / rho[i]) * particle_force_[i];  // Eq. (A3)
+    }
   }
-  // Eq. (A2), summed in particle order (the same for every thread count).
-  bubble_liquid_.assign(bubbles.size(), 0.0);
-  for (size_t i = 0; i < total; ++i)
-    if (particle_owner_[i] >= 0) bubble_liquid_[size_t(particle_owner_[i])] += particle_liquid_[i];
+}
+
+void AirModel::update_bubbles() {
+  auto& bubbles = tracker_.bubbles();
+  const Real p_atm = settings_.atmospheric_pressure;
   for (size_t b = 0; b < bubbles.size(); ++b) {
     Bubble& bub = bubbles[b];
     const Real liquid = bubble_liquid_[b];
@@ -488,16 +522,7 @@ void AirModel::push_fluid(const Vec3* x, const Real* m, const Real* rho, Vec3* a
       bub.fresh = false;
     }
     bub.pressure = tracker_.pressure(bub.air_mass, bub.volume);
-  }
-  const Real p_atm = settings_.atmospheric_pressure;
-  push_gauge_.resize(bubbles.size());
-  for (size_t b = 0; b < bubbles.size(); ++b)
-    push_gauge_[b] = resolved_fraction(bubbles[b].volume) * (bubbles[b].pressure - p_atm);
-#pragma omp parallel for schedule(static) if (n > 4096)
-  for (size_t i = 0; i < n; ++i) {
-    const int b = particle_owner_[i];
-    if (b < 0) continue;
-    a[i] -= (2.0 * push_gauge_[size_t(b)] / rho[i]) * particle_force_[i];  // Eq. (A3)
+    push_gauge_[b] = resolved_fraction(bub.volume) * (bub.pressure - p_atm);
   }
 }
 
@@ -601,7 +626,7 @@ size_t AirModel::memory_bytes() const {
   return c(mask_.inside) + c(mask_.distance) + c(reference_) + c(open_cell_) + c(grid_edge_) + c(orifice_cells_) +
          c(tracker_.cell_tags()) + c(field_) +
          c(live_) + c(source_weight_) + c(stencil_) + c(wall_cells_) + c(particle_owner_) + c(bubble_liquid_) +
-         c(particle_liquid_) + c(particle_force_) + c(push_gauge_);
+         c(block_liquid_) + c(particle_force_) + c(push_gauge_);
 }
 
 }  // namespace ladle

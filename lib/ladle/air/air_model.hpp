@@ -138,6 +138,9 @@ class AirModel {
  private:
   DryRegions classify(const std::vector<std::uint8_t>& dry) const;
   void leak_through_walls(Real elapsed);
+  /// Each bubble's volume (Eq. (A2)) from bubble_liquid_, its pressure (Eq. (A1)) and the
+  /// gauge pressure that pushes (push_gauge_).
+  void update_bubbles();
   /// Takes `out` kg of air (negative: puts it in) from bubble b, explicitly and never past the
   /// atmosphere's state, and sets its pressure; returns what left (Eqs. (A4), (A5)).
   Real let_out(Bubble& b, Real out) const;
@@ -158,7 +161,7 @@ class AirModel {
   Real orifice_area(size_t v) const { return v < settings_.vent_areas.size() ? settings_.vent_areas[v] : 0.0; }
   std::vector<Real> push_gauge_;       ///< scratch: per bubble, the gauge pressure that pushes
   std::vector<int> particle_owner_;    ///< scratch of push_fluid
-  std::vector<Real> particle_liquid_;  ///< scratch: V_i S_b(x_i)
+  std::vector<Real> block_liquid_;     ///< scratch: per block of particles and bubble, sum V_i S_b(x_i)
   std::vector<Vec3> particle_force_;   ///< scratch: grad S_b(x_i)
   std::vector<Real> bubble_liquid_;    ///< scratch: L_b
 

@@ -86,6 +86,7 @@ std::vector<Region> measure_regions(const CavityMask& mask, const std::vector<in
 
 std::vector<std::uint8_t> dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& wet) {
   std::vector<std::uint8_t> dry(wet.size());
+#pragma omp parallel for schedule(static) if (wet.size() > 65536)
   for (size_t c = 0; c < wet.size(); ++c) dry[c] = mask.inside[c] && !wet[c];
   return dry;
 }
@@ -94,26 +95,53 @@ namespace {
 
 /// Along each axis in turn: out = 1 where the window of +-radius cells holds `need` set cells
 /// or more (need = 2 radius + 1: erosion; 1: dilation). Cells past the grid's edge are unset.
+/// Along x each line is a running count; along y and z a whole x row moves at once, with a
+/// running count per x (contiguous rows: a strided walk down each column cost 5 times as much).
 std::vector<std::uint8_t> box_filter(const CavityMask& m, std::vector<std::uint8_t> mark, int radius, bool erode) {
   std::vector<std::uint8_t> out(mark.size());
   const int nx = m.cells[0], ny = m.cells[1], nz = m.cells[2];
   const int need = erode ? 2 * radius + 1 : 1;
-  for (int a = 0; a < m.dimension; ++a) {
+  const bool parallel = mark.size() > 65536;
+  // Along x: one line per (j, k).
+#pragma omp parallel for schedule(static) if (parallel)
+  for (Index line = 0; line < Index(ny) * nz; ++line) {
+    const std::uint8_t* in = mark.data() + line * nx;
+    std::uint8_t* o = out.data() + line * nx;
+    int count = 0;
+    for (int t = 0; t < std::min(radius, nx); ++t) count += in[t];
+    for (int t = 0; t < nx; ++t) {
+      if (t + radius < nx) count += in[t + radius];
+      if (t - radius - 1 >= 0) count -= in[t - radius - 1];
+      o[t] = count >= need;
+    }
+  }
+  mark.swap(out);
+  // Along y (a = 1) and z (a = 2): planes of rows, each row of nx cells a running count.
+  for (int a = 1; a < m.dimension; ++a) {
     const int len = m.cells[a];
-    const Index stride = a == 0 ? 1 : a == 1 ? Index(nx) : Index(nx) * ny;
-    // The lines along a start at the cells whose coordinate a is 0.
-    const int n1 = a == 0 ? ny : nx, n2 = a == 2 ? ny : nz;
-    for (int q = 0; q < n2; ++q)
-      for (int p = 0; p < n1; ++p) {
-        const Index c = a == 0 ? m.index(0, p, q) : a == 1 ? m.index(p, 0, q) : m.index(p, q, 0);
-        int count = 0;
-        for (int t = 0; t < std::min(radius, len); ++t) count += mark[size_t(c + t * stride)];
+    const Index stride = a == 1 ? Index(nx) : Index(nx) * ny;
+    // The planes: for y, one per k (rows j = 0..ny-1 at stride nx); for z, one per j.
+    const int planes = a == 1 ? nz : ny;
+    const Index plane_step = a == 1 ? Index(nx) * ny : Index(nx);
+#pragma omp parallel if (parallel)
+    {
+      std::vector<int> count(static_cast<size_t>(nx), 0);
+#pragma omp for schedule(static)
+      for (int q = 0; q < planes; ++q) {
+        const std::uint8_t* in = mark.data() + q * plane_step;
+        std::uint8_t* o = out.data() + q * plane_step;
+        std::fill(count.begin(), count.end(), 0);
+        for (int t = 0; t < std::min(radius, len); ++t)
+          for (int i = 0; i < nx; ++i) count[size_t(i)] += in[t * stride + i];
         for (int t = 0; t < len; ++t) {
-          if (t + radius < len) count += mark[size_t(c + (t + radius) * stride)];
-          if (t - radius - 1 >= 0) count -= mark[size_t(c + (t - radius - 1) * stride)];
-          out[size_t(c + t * stride)] = count >= need;
+          if (t + radius < len)
+            for (int i = 0; i < nx; ++i) count[size_t(i)] += in[(t + radius) * stride + i];
+          if (t - radius - 1 >= 0)
+            for (int i = 0; i < nx; ++i) count[size_t(i)] -= in[(t - radius - 1) * stride + i];
+          for (int i = 0; i < nx; ++i) o[t * stride + i] = count[size_t(i)] >= need;
         }
       }
+    }
     mark.swap(out);
   }
   return mark;
@@ -128,6 +156,7 @@ std::vector<std::uint8_t> dilate_cells(const CavityMask& mask, const std::vector
 std::vector<std::uint8_t> open_dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius) {
   if (radius <= 0) return dry;
   std::vector<std::uint8_t> opened = box_filter(mask, box_filter(mask, dry, radius, true), radius, false);
+#pragma omp parallel for schedule(static) if (opened.size() > 65536)
   for (size_t c = 0; c < opened.size(); ++c) opened[c] = opened[c] && dry[c];
   return opened;
 }
