@@ -14,8 +14,9 @@
 /// gives the floor whatever the density, so a falling density is torn liquid, not stretched:
 /// kept, it is a debt that a fragment must compress back before it pushes on anything, and it
 /// trips the guard. In the fluidity channel at dx = 2 mm a five-particle fragment ahead of the
-/// front, under tension, was pulled into the top wall by the ghosts' mirrored tension while a
-/// pair of it flew apart at 2.3 m/s, and the Lennard-Jones layer threw it back: Eq. (6) took
+/// front, under tension, was pulled into the top wall by its own tension (the symmetric
+/// pressure term with the wall's ghosts, whose pressure is floored at 0) while a pair of it
+/// flew apart at 2.3 m/s, and the Lennard-Jones layer threw it back: Eq. (6) took
 /// the density from 2399 to 1706 kg/m3 in 25 steps, at the floor's pressure all along, and the
 /// guard stopped the run (docs/architecture.md, departures).
 #include <cmath>
