@@ -208,12 +208,12 @@ void AirModel::build_fields(const std::vector<float>* colour) {
   // The band: the bubble's cells and the cavity cells within 2h, which hold its surface's
   // whole colour transition; the fields reach 2h past it.
   owner.assign(size_t(n), -1);
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c)
     if (tags[size_t(c)] >= 0) owner[size_t(c)] = tags[size_t(c)];
   spread(mask_, grid_edge_, set_cells(owner, -1), owner, depth, reach_, -1, [&](Index c) { return mask_.inside[size_t(c)] != 0; });
   std::vector<std::uint8_t> in_band(size_t(n), 0);
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c) in_band[size_t(c)] = owner[size_t(c)] >= 0;
   spread(mask_, grid_edge_, set_cells(owner, -1), owner, depth, 2 * reach_ + 1, -1, [](Index) { return true; });
   const Real vc = mask_.cell_volume();
@@ -228,13 +228,13 @@ void AirModel::build_fields(const std::vector<float>* colour) {
     // (Every cavity cell seeds the spread, so that a mold cell takes its nearest one; those
     // outside the band seed no weight.)
     std::vector<int> nearest(size_t(n), -1);
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
     for (Index c = 0; c < n; ++c)
       if (mask_.inside[size_t(c)]) nearest[size_t(c)] = in_band[size_t(c)] ? int(c) : -2;
     std::vector<std::uint8_t> mold_depth(size_t(n), 0);
     spread(mask_, grid_edge_, wall_cells_, nearest, mold_depth, reach_, -1, [&](Index c) { return !mask_.inside[size_t(c)]; });
     // (Cells outside the band, -2, seed no weight: the test below skips them as -1.)
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
     for (Index c = 0; c < n; ++c) {
       const int from = nearest[size_t(c)];
       if (from < 0 || owner[size_t(c)] != owner[size_t(from)]) continue;
@@ -250,7 +250,7 @@ void AirModel::build_fields(const std::vector<float>* colour) {
         bubbles[size_t(owner[size_t(c)])].detected_volume += vc * (1.0 - (*colour)[size_t(c)] / corrected(c));
   }
   field_.assign(size_t(n), FieldCell{});
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c) field_[size_t(c)].owner = owner[size_t(c)];
   const auto& cells = mask_.cells;
   // The sums change only within 2h of a change of owner, weight or band: elsewhere S_b is the
@@ -276,11 +276,11 @@ void AirModel::build_fields(const std::vector<float>* colour) {
   }
   // ... and only where a cell of non-zero weight is within reach (elsewhere both are exactly 0).
   std::vector<std::uint8_t> weighted(size_t(n), 0);
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c) weighted[size_t(c)] = source_weight_[size_t(c)] != 0.0f;
   std::vector<std::uint8_t> compute = dilate_cells(mask_, change, reach_);
   const std::vector<std::uint8_t> near_weight = dilate_cells(mask_, weighted, reach_);
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c) compute[size_t(c)] = compute[size_t(c)] && near_weight[size_t(c)];
   sum_fields(owner, compute);
   mark_live_cells();
@@ -396,7 +396,7 @@ void AirModel::sum_fields(const std::vector<int>& owner, const std::vector<std::
 
 void AirModel::mark_live_cells() {
   std::vector<std::uint8_t> live(field_.size(), 0);
-#pragma omp parallel for schedule(static) if (field_.size() > 65536)
+#pragma omp parallel for schedule(static) if (field_.size() > kParallelStream)
   for (size_t c = 0; c < field_.size(); ++c) {
     const FieldCell& f = field_[c];
     live[c] = f.owner >= 0 && (f.s != 0.0f || f.grad[0] != 0.0f || f.grad[1] != 0.0f || f.grad[2] != 0.0f);

@@ -14,9 +14,10 @@ using Vec3 = Eigen::Vector3d;
 using Index = std::int64_t;
 
 /// Element-wise streams over particles (a few flops each: predictor, corrector, kick, permute,
-/// cell-of pass) go parallel only above this many particles: waking a passive-waiting thread
-/// costs tens of microseconds, more than 30 000 particles' worth of such a loop (the seed fill's
-/// 2-thread integrate phase took 11 s against 5 s on one).
+/// cell-of pass), or over a cavity grid's cells (the air model's passes), go parallel only above
+/// this many elements: waking a passive-waiting thread costs tens of microseconds, more than
+/// 30 000 particles' worth of such a loop (the seed fill's 2-thread integrate phase took 11 s
+/// against 5 s on one).
 inline constexpr std::size_t kParallelStream = 32768;
 
 /// floor(u) as an integer, for |u| < 2^31: without SSE4.1 std::floor is a call into libm, and

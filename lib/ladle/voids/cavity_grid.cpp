@@ -145,7 +145,7 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
           }
     }
   }
-#pragma omp parallel for schedule(static) if (ncell > 65536)
+#pragma omp parallel for schedule(static) if (ncell > Index(kParallelStream))
   for (Index c = 0; c < ncell; ++c) colour[size_t(c)] = float(sum[size_t(c)]);
   return colour;
 }
@@ -194,7 +194,7 @@ std::vector<float> reference_colour(const CavityMask& mask, Real h) {
 std::vector<std::uint8_t> wet_cells(const CavityMask& mask, const std::vector<float>& colour, Real threshold,
                                     const std::vector<float>* reference) {
   std::vector<std::uint8_t> wet(colour.size(), 0);
-#pragma omp parallel for schedule(static) if (colour.size() > 65536)
+#pragma omp parallel for schedule(static) if (colour.size() > kParallelStream)
   for (size_t c = 0; c < colour.size(); ++c) {
     if (!mask.inside[c]) continue;
     Real v = colour[c];

@@ -86,7 +86,7 @@ std::vector<Region> measure_regions(const CavityMask& mask, const std::vector<in
 
 std::vector<std::uint8_t> dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& wet) {
   std::vector<std::uint8_t> dry(wet.size());
-#pragma omp parallel for schedule(static) if (wet.size() > 65536)
+#pragma omp parallel for schedule(static) if (wet.size() > kParallelStream)
   for (size_t c = 0; c < wet.size(); ++c) dry[c] = mask.inside[c] && !wet[c];
   return dry;
 }
@@ -101,7 +101,7 @@ std::vector<std::uint8_t> box_filter(const CavityMask& m, std::vector<std::uint8
   std::vector<std::uint8_t> out(mark.size());
   const int nx = m.cells[0], ny = m.cells[1], nz = m.cells[2];
   const int need = erode ? 2 * radius + 1 : 1;
-  const bool parallel = mark.size() > 65536;
+  const bool parallel = mark.size() > kParallelStream;
   // Along x: one line per (j, k).
 #pragma omp parallel for schedule(static) if (parallel)
   for (Index line = 0; line < Index(ny) * nz; ++line) {
@@ -156,7 +156,7 @@ std::vector<std::uint8_t> dilate_cells(const CavityMask& mask, const std::vector
 std::vector<std::uint8_t> open_dry_cells(const CavityMask& mask, const std::vector<std::uint8_t>& dry, int radius) {
   if (radius <= 0) return dry;
   std::vector<std::uint8_t> opened = box_filter(mask, box_filter(mask, dry, radius, true), radius, false);
-#pragma omp parallel for schedule(static) if (opened.size() > 65536)
+#pragma omp parallel for schedule(static) if (opened.size() > kParallelStream)
   for (size_t c = 0; c < opened.size(); ++c) opened[c] = opened[c] && dry[c];
   return opened;
 }
