@@ -6,7 +6,9 @@
 # its DEPS do not reach. CGAL and assimp stay PRIVATE to ladle_geometry, VTK to io, analysis and render:
 # no header under lib/ladle names them.
 
-# The solver's step (integrate/stepper.cpp, boundary/wall_guard.cpp, domain/domain.cpp):
+# The solver's step (integrate/stepper.cpp, boundary/wall_guard.cpp, domain/domain.cpp, and the air
+# model's air/air_model.cpp, voids/cavity_grid.cpp and voids/regions.cpp, whose colour and field
+# sums run every detection):
 # - -fno-math-errno: std::sqrt may then be a plain instruction. With errno semantics GCC keeps a
 #   call for negative arguments, which is control flow it will not vectorise: the fused rate
 #   loop's `omp simd` pair loop stayed scalar (nothing here reads errno).

@@ -110,7 +110,9 @@ std::vector<double> colour_by_all_points(const CavityMask& m, const std::vector<
   return out;
 }
 
-void expect_colour_matches_all_points(int dimension) {
+/// `bottom_heavy`: most points in a layer one bin deep at the bottom, as in a mold that fills
+/// from below; the threads' slabs (equal shares of the points) then meet inside one bin.
+void expect_colour_matches_all_points(int dimension, bool bottom_heavy = false) {
   const Real dx = 1e-3, h = 1.3 * dx;
   CavityMask m = box_cavity(Vec3(0, 0, 0), Vec3(0.012, 0.01, 0.008), dx / 2, dimension);
   for (int j = 0; j < m.cells[1]; ++j) m.inside[size_t(m.index(3, j, 0))] = 0;  // a mold wall
@@ -120,8 +122,10 @@ void expect_colour_matches_all_points(int dimension) {
   auto uniform = [&](Real a, Real b) { return std::uniform_real_distribution<Real>(a, b)(random); };
   for (int n = 0; n < (dimension == 2 ? 300 : 900); ++n) {
     // Some points past the grid's edges too: their kernels reach into it.
-    const Real px = uniform(-0.002, 0.014), py = uniform(-0.002, 0.012);
-    x.emplace_back(px, py, dimension == 2 ? 0.0 : uniform(-0.002, 0.01));
+    // (The layer lies across the last axis, along which the threads' slabs are cut.)
+    const bool low = bottom_heavy && n % 5 != 0;
+    const Real px = uniform(-0.002, 0.014), py = low && dimension == 2 ? uniform(0.0, 0.002) : uniform(-0.002, 0.012);
+    x.emplace_back(px, py, dimension == 2 ? 0.0 : low ? uniform(0.0, 0.002) : uniform(-0.002, 0.01));
     v.push_back(dimension == 2 ? dx * dx : dx * dx * dx);
   }
   const std::vector<double> expected = colour_by_all_points(m, x, v, h);
@@ -148,3 +152,7 @@ void expect_colour_matches_all_points(int dimension) {
 
 TEST(Occupancy, ColourEqualsTheSumOverEveryPoint2D) { expect_colour_matches_all_points(2); }
 TEST(Occupancy, ColourEqualsTheSumOverEveryPoint3D) { expect_colour_matches_all_points(3); }
+TEST(Occupancy, ColourEqualsTheSumOverEveryPointWhenTheMetalLiesLow) {
+  expect_colour_matches_all_points(2, true);
+  expect_colour_matches_all_points(3, true);
+}

@@ -71,3 +71,20 @@ TEST(CubicSpline, PaperNormalisation) {
   EXPECT_DOUBLE_EQ(k2.w(0.0), 2.0 / 3.0 * 15.0 / (7.0 * M_PI * 4.0));
   EXPECT_DOUBLE_EQ(k3.w(0.0), 2.0 / 3.0 * 3.0 / (2.0 * M_PI * 8.0));
 }
+
+TEST(CubicSpline, TheBranchFreeValueIsTheSameToTheBit) {
+  // w_selected serves the colour's vectorised rows (voids/cavity_grid.cpp), which must give
+  // ladle-post's and the air model's pores exactly as w does: both pieces, their joins at
+  // q = 1 and 2, the support's edge and past it.
+  for (int d : {2, 3}) {
+    const CubicSpline k(1.3e-3, d);
+    for (int n = 0; n <= 30000; ++n) {
+      const double r = 3.0 * k.h * n / 30000.0;
+      ASSERT_EQ(k.w_selected(r), k.w(r)) << "r = " << r << ", d = " << d;
+    }
+    for (double q : {1.0, 2.0}) {
+      const double r = q * k.h;
+      for (double s : {std::nextafter(r, 0.0), r, std::nextafter(r, 1.0)}) ASSERT_EQ(k.w_selected(s), k.w(s)) << "r = " << s;
+    }
+  }
+}

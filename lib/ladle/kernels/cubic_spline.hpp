@@ -31,6 +31,16 @@ struct CubicSpline {
     return 0.0;
   }
 
+  /// W(r) as w() gives it, bit for bit, without a branch: both pieces computed and one selected,
+  /// so that a loop over a row of grid cells vectorises (voids/cavity_grid.cpp's colour).
+  double w_selected(double r) const {
+    const double q = r * inv_h;
+    const double inner = alpha * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+    const double t = std::max(2.0 - q, 0.0);
+    const double outer = alpha * t * t * t / 6.0;
+    return q < 1.0 ? inner : outer;
+  }
+
   /// (dW/dr) / r: multiply by x_ij to get grad_i W_ij. Finite at r = 0.
   /// Branch-free, so that a pair loop vectorises on any SIMD width: both pieces are computed
   /// and one selected (the outer piece's division is unconditional, never speculated). T = float

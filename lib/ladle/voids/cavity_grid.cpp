@@ -120,8 +120,22 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
 #pragma omp parallel
   {
     const int team = omp_get_num_threads(), thread = omp_get_thread_num();
-    const Index slab0 = Index(mask.cells[slab_axis]) * thread / team;
-    const Index slab1 = Index(mask.cells[slab_axis]) * (thread + 1) / team - 1;
+    std::vector<Real> cavity;  // a row's cavity flags
+    // The slabs hold equal shares of the points (the points are in bin order, the last axis
+    // slowest), not of the cells: a mold fills from the bottom, and equal slabs of cells left
+    // one thread all the metal.
+    // (Within a bin the coordinate is not sorted: the running maximum keeps the slabs apart.)
+    Index slab0 = 0, slab1 = -1;
+    for (int t = 1; t <= team; ++t) {
+      Index end = mask.cells[slab_axis];
+      if (t < team) {
+        const Real u = (xs[np * size_t(t) / size_t(team)][slab_axis] - mask.origin[slab_axis]) * inv;
+        end = std::clamp<Index>(floor_index(u), slab1 + 1, mask.cells[slab_axis]);
+      }
+      if (t - 1 == thread) slab0 = slab1 + 1;
+      slab1 = std::max(slab1, end - 1);
+      if (t - 1 == thread) break;
+    }
     for (size_t s = 0; s < np; ++s) {
       const Vec3& p = xs[s];
       auto [k0, k1] = d == 3 ? cell_range(p.z(), 2) : std::pair<Index, Index>{0, 0};
@@ -133,16 +147,38 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
       if (t0 > t1) continue;
       const auto [i0, i1] = cell_range(p.x(), 0);
       for (Index k = k0; k <= k1; ++k)
-        for (Index j = j0; j <= j1; ++j)
-          for (Index i = i0; i <= i1; ++i) {
-            const Index c = mask.index(int(i), int(j), int(k));
-            if (!mask.inside[size_t(c)]) continue;
-            Vec3 r = mask.centre(int(i), int(j), int(k)) - p;
-            if (d == 2) r.z() = 0.0;
-            const Real r2 = r.squaredNorm();
-            if (r2 >= support2) continue;
-            sum[size_t(c)] += vs[s] * kernel.w(std::sqrt(r2));
+        for (Index j = j0; j <= j1; ++j) {
+          // The row's cells within 2h: its chord, one cell of margin (the distance test decides).
+          const Vec3 row = mask.centre(0, int(j), int(k)) - p;
+          // r^2 summed as Eigen's squaredNorm sums it, (x^2 + y^2) + z^2, so that the colour is
+          // the same to the bit as a per-cell distance.
+          const Real y2 = row.y() * row.y(), z2 = d == 3 ? row.z() * row.z() : 0.0;
+          const Real across2 = y2 + z2;
+          if (across2 >= support2) continue;
+          const Real half = std::sqrt(support2 - across2) * inv;
+          const Real t = (p.x() - mask.origin.x()) * inv - 0.5;
+          const Index first = std::max(i0, floor_index(t - half) - 1), last = std::min(i1, floor_index(t + half) + 1);
+          // No branch in the row (a cell outside the cavity or the support adds an exact +0, so
+          // the sums are those of a test per cell): the loop vectorises.
+          // (The cavity flags as doubles first: a byte load in the loop would make GCC take
+          // 16 cells a pass, more than a row holds.)
+          const Index c0 = mask.index(0, int(j), int(k)) + first;
+          const int span = int(last - first) + 1;
+          if (span <= 0) continue;
+          if (Index(cavity.size()) < span) cavity.resize(size_t(span));
+          for (int i = 0; i < span; ++i) cavity[size_t(i)] = mask.inside[size_t(c0 + i)] != 0 ? 1.0 : 0.0;
+          const Real* in_cavity = cavity.data();
+          double* row_sum = sum.data() + c0;
+          const Real vol = vs[s];
+          const Real ox = mask.origin.x(), spacing = mask.spacing, px = p.x(), i0r = Real(first);
+#pragma omp simd
+          for (int i = 0; i < span; ++i) {
+            const Real rx = ox + spacing * ((i0r + Real(i)) + 0.5) - px;
+            const Real r2 = (rx * rx + y2) + z2;
+            const Real w = kernel.w_selected(std::sqrt(r2));
+            row_sum[i] += vol * w * (in_cavity[i] * Real(r2 < support2));
           }
+        }
     }
   }
 #pragma omp parallel for schedule(static) if (ncell > Index(kParallelStream))
