@@ -103,3 +103,52 @@ TEST(Stepper, TornLiquidIsCarriedAtTheFloorsDensity) {
   unbounded.tension_limit = std::numeric_limits<double>::infinity();
   EXPECT_LT(lowest_density(unbounded), 0.97 * t.s.rho0);
 }
+
+// A lone droplet that rattles between the walls of an 8 mm channel at a third of c0, as one
+// thrown from the fluidity channel's front did (tests/validation/test_fluidity.cpp): each
+// bounce compresses it by a quarter, where Eq. (11)'s sound speed c0 (rho/rho0)^3 is twice c0.
+// With the CFL step on c0 each bounce gained energy, 7 % in 10 ms, and the guard stopped the
+// run at 17 ms; on the largest local sound speed the bounces lose energy, as they should.
+TEST(Stepper, ALoneDropletRattlingBetweenWallsGainsNoEnergy) {
+  Tank t;
+  t.box.dimension = 2;
+  t.box.dx = 0.002;
+  t.box.hi = Vec3(0.4, 0.008, 0);
+  t.box.fluid_lo = Vec3(0.2, 0.004, 0);
+  t.box.fluid_hi = Vec3(0.202, 0.006, 0);
+  t.s.dimension = 2;
+  t.s.dx = t.box.dx;
+  t.s.h = 1.3 * t.box.dx;
+  t.s.rho0 = 2400;  // A356, as the fluidity channel
+  t.s.viscosity = 1.3e-3;
+  t.s.sound_speed = 21;
+  t.s.gravity = Vec3(0, -9.81, 0);
+  t.s.lj_r0 = 0.25 * t.box.dx;
+  t.s.air.model = AirModelChoice::None;
+  t.box.support = 2 * t.s.h;
+  t.mesh = test::make_box_particles(t.box);
+  t.cavity = test::make_box_cavity(t.box);
+  Simulation sim(t.s, t.mesh, &t.cavity);
+  FluidParticles& f = sim.fluid();
+  ASSERT_EQ(f.size(), 1u);
+  // Thrown across the channel at the tension floor's density, as the fluidity droplet flew.
+  const TaitEos eos(t.s.rho0, t.s.sound_speed, t.s.tension_limit);
+  f.v[0] = f.v_half[0] = Vec3(-2.2, 6.8, 0);
+  f.rho[0] = f.rho_half[0] = eos.min_density;
+  // Its energy per unit mass whenever it crosses the channel's middle, clear of both walls'
+  // supports (no ghost acts there, so no compression energy is hidden in it).
+  auto energy = [&] { return 0.5 * f.v[0].squaredNorm() + 9.81 * f.x[0].y(); };
+  const double start = energy();
+  double highest = 0;
+  int crossings = 0;
+  while (sim.time() < 0.05) {
+    ASSERT_NO_THROW(sim.step());
+    ASSERT_EQ(f.size(), 1u);
+    if (std::abs(f.x[0].y() - 0.004) < 2e-4) {
+      highest = std::max(highest, energy());
+      ++crossings;
+    }
+  }
+  EXPECT_GT(crossings, 20);  // it did rattle: ~10 bounces
+  EXPECT_LE(highest, start) << "start " << start << " J/kg";
+}

@@ -126,7 +126,7 @@ TEST(CaseKeys, DocsCheckCanFail) {
 
 TEST(CaseKeys, MarkdownRowPerKey) {
   std::string md = case_keys_markdown("solver");
-  EXPECT_NE(md.find("| `cfl` | Courant number on h / (c0 + max speed) | — | (0, 1] | `0.2` |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `cfl` | Courant number on h / (c + max speed), c the largest local sound speed c0 (rho/rho0)^3 of Eq. (11), at least c0 | — | (0, 1] | `0.2` |"), std::string::npos) << md;
   EXPECT_NE(md.find("| `end_time` | simulated end time | time | > `start_time` | required |"), std::string::npos) << md;
   EXPECT_NE(md.find("| `min_time_step` |"), std::string::npos);
   EXPECT_NE(md.find("`1e-9 s` |"), std::string::npos) << md;

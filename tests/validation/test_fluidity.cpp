@@ -57,13 +57,15 @@ double squared_error(const std::vector<Fluidity>& pours) {
 }  // namespace
 
 // At this size (dx = 2 mm, four particles across) droplets break off ahead of the front, and
-// one may end a pour on the instability guard. Two ways are known (docs/validation.md section 8):
-// a torn fragment's density falling under Eq. (6) at the tension floor's pressure (the 60.1 K
-// pour on an AVX-512 machine, 1706 kg/m3 at 0.657 s), which the density floor of
-// physics/eos_tait.hpp ends; and, since then, a lone droplet that rattles between the channel's
-// walls at 7 m/s, compressed 30 % by its ghosts at each bounce (the 60.1 K pour again, at 0.791 s
-// near the channel's end). The second is not mended. So one pour of the eleven may stop on the
-// guard, is left out of the means and said; two fail the test, as does any other error.
+// one may end a pour on the instability guard. Three ways are known (docs/validation.md
+// section 8): a torn fragment's density falling under Eq. (6) at the tension floor's pressure
+// (the 60.1 K pour on an AVX-512 machine, 1706 kg/m3 at 0.657 s), which the density floor of
+// physics/eos_tait.hpp ends; a lone droplet that rattled between the channel's walls at 7 m/s,
+// gaining energy at each bounce (the 60.1 K pour again, at 0.791 s), which the CFL step on the
+// largest local sound speed ends; and, since then, a particle compressed 30 % under the floor
+// with the flow's top speed at 9.65 m/s (the 60.2 K pour, 0.515 s), not yet traced. So one pour
+// of the eleven may stop on the guard, is left out of the means and said; two fail the test, as
+// does any other error.
 
 TEST(Fluidity, FlowLengthGrowsWithSuperheatAndStopsNoSoonerThanTheWallAllows) {
   std::vector<Fluidity> runs;

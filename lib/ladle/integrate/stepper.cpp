@@ -600,11 +600,11 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
   const size_t n = f.size();
   const double half_prev = 0.5 * dm.dt_prev;
   const double rho0 = s_.rho0;
-  double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0;
+  double vmax2 = 0.0, amax2 = 0.0, ke = 0.0, dev = 0.0, rho_max = 0.0;
   long bad = -1;
   const std::uint8_t* copy = f.copy.empty() ? nullptr : f.copy.data();  // halo copies: their owner's
   const std::uint8_t* held = thermal_ ? held_.data() : nullptr;
-#pragma omp parallel if (n > kParallelStream) reduction(max : vmax2, amax2, dev) reduction(+ : ke)
+#pragma omp parallel if (n > kParallelStream) reduction(max : vmax2, amax2, dev, rho_max) reduction(+ : ke)
   for_share(partition_, n, [&](size_t i) {
     f.v[i] = f.v_half[i] + half_prev * f.a[i];
     if (held && held[i]) f.v[i] = Vec3::Zero();
@@ -614,6 +614,7 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
     vmax2 = std::max(vmax2, v2);
     amax2 = std::max(amax2, f.a[i].squaredNorm());
     dev = std::max(dev, std::abs(f.rho[i] - rho0) / rho0);
+    rho_max = std::max(rho_max, f.rho[i]);
     ke += 0.5 * f.m[i] * v2;
     if (!std::isfinite(v2) || !std::isfinite(f.rho[i]) || !std::isfinite(f.a[i].squaredNorm())) {
 #pragma omp critical
@@ -644,7 +645,12 @@ void PhasedStepper<Kernel, D, Periodic>::choose_dt(Domain& dm, Real dt_cap) {
     const GuardScene scene{dev, s_.max_density_deviation, vmax, s_.sound_speed, s_.h};
     fail_together(dm, local_dev == dev, worst, o.str(), guard_advice(scene));
   }
-  const double dt_cfl = s_.cfl * s_.h / (s_.sound_speed + vmax);
+  // The CFL condition on the largest local sound speed c0 (rho/rho0)^3 (sqrt of Eq. (11)'s dp/drho), not
+  // on c0: a droplet that strikes a wall at a third of c0 is compressed 25 %, where sound runs
+  // twice as fast, and with c0's step each bounce gained energy (docs/architecture.md,
+  // departures). Never above c0's step: tension does not lengthen it.
+  const double c_max = eos_.sound_speed(std::max(ranks_.max(rho_max), rho0));
+  const double dt_cfl = s_.cfl * s_.h / (c_max + vmax);
   const double dt_force = amax2 > 0 ? 0.25 * std::sqrt(s_.h / std::sqrt(amax2)) : 1e300;
   // With the energy equation the mush's viscosity rises (up to 1000 times the liquid's).
   const double nu = (thermal_ ? max_viscosity_ : s_.viscosity) / s_.rho0;

@@ -223,7 +223,7 @@ std::vector<CaseKey> solver_keys() {
        .bind = member<&CaseConfig::output_interval>(),
        .fallback = [](const CaseConfig& c) -> KeyValue { return (c.end_time - c.start_time) / 50; }},
       {.section = "solver", .name = "cfl", .range = kUnitOpenClosed,
-       .meaning = "Courant number on h / (c0 + max speed)",
+       .meaning = "Courant number on h / (c + max speed), c the largest local sound speed c0 (rho/rho0)^3 of Eq. (11), at least c0",
        .bind = member<&CaseConfig::cfl>()},
       {.section = "solver", .name = "artificial_viscosity_alpha", .meaning = "α_Π of Eq. (9)", .allowed_doc = "≥ 0",
        .bind = member<&CaseConfig::alpha_viscosity>()},
