@@ -108,7 +108,7 @@ TEST(Stepper, TornLiquidIsCarriedAtTheFloorsDensity) {
 // thrown from the fluidity channel's front did (tests/validation/test_fluidity.cpp): each
 // bounce compresses it by a quarter, where Eq. (11)'s sound speed c0 (rho/rho0)^3 is twice c0.
 // With the CFL step on c0 each bounce gained energy, 7 % in 10 ms, and the guard stopped the
-// run at 17 ms; on the largest local sound speed the bounces lose energy, as they should.
+// run within 15 ms; on the largest local sound speed the bounces lose energy, as they should.
 TEST(Stepper, ALoneDropletRattlingBetweenWallsGainsNoEnergy) {
   Tank t;
   t.box.dimension = 2;

@@ -146,6 +146,7 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
       t1 = std::min(t1, slab1);
       if (t0 > t1) continue;
       const auto [i0, i1] = cell_range(p.x(), 0);
+      const Real t = (p.x() - mask.origin.x()) * inv - 0.5;  // p along x, in cells
       for (Index k = k0; k <= k1; ++k)
         for (Index j = j0; j <= j1; ++j) {
           // The row's cells within 2h: its chord, one cell of margin (the distance test decides).
@@ -156,7 +157,6 @@ std::vector<float> colour_field(const CavityMask& mask, std::span<const Vec3> x,
           const Real across2 = y2 + z2;
           if (across2 >= support2) continue;
           const Real half = std::sqrt(support2 - across2) * inv;
-          const Real t = (p.x() - mask.origin.x()) * inv - 0.5;
           const Index first = std::max(i0, floor_index(t - half) - 1), last = std::min(i1, floor_index(t + half) + 1);
           // No branch in the row (a cell outside the cavity or the support adds an exact +0, so
           // the sums are those of a test per cell): the loop vectorises.
