@@ -6,7 +6,8 @@
 
 1. The 3D dam break (data/cases/validation/dam-break-3d.toml) to t = 0.02 s, about 500 steps,
    on 1, 2 and 4 ranks (oversubscribed), against the plain run (no mpirun): the same fluid
-   ids, positions within 1e-9 m (1 rank: identical), the same steps and leaks.
+   ids, positions within 1e-9 m (1 rank: identical), the same steps and leaks; each rank holds
+   its part of the ghosts and walls, not all of them.
 2. The seed high-speed fill at dx = 2 mm to 0.2005 s (the jet, its impact on the obstacle, two
    pores) on 2 and 4 ranks: positions within 1e-9 m at the first snapshot past step 500 and at
    0.035 s, the same leaks and injected volume, and the same large pores at the stop, each
@@ -122,8 +123,14 @@ def dam_break(c, source_dir, work):
         summary = json.load(open(os.path.join(run, "run_summary.json")))
         if ranks > 1:
             mpi = summary["mpi"]
+            held = mpi["fixed_particles_held_mean_share"]
             print(f"check_mpi: 3D dam break, {ranks} ranks: halo copies {mpi['halo_copies_per_own_particle']:.3f} "
-                  f"per own particle, {int(mpi['decompositions'])} decomposition(s)")
+                  f"per own particle, {int(mpi['decompositions'])} decomposition(s), a rank holds {100 * held:.1f} % "
+                  f"of the ghosts and walls on average (largest {100 * mpi['fixed_particles_held_largest_share']:.1f} %)")
+            # The fixed particles are divided, not copied to every rank: on average a rank holds
+            # its share and the borders' (measured 2026-12-22: 55 % on 2 ranks, 31 % on 4).
+            if held > 0.5 + 0.5 / ranks:
+                c.problems.append(f"3D dam break, {ranks} ranks: a rank holds {100 * held:.1f} % of the fixed particles")
 
 
 def seed_fill(c, source_dir, work):

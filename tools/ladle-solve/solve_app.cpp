@@ -711,8 +711,8 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   j["time_s"] = r.time;
   j["steps"] = r.steps;
   j["fluid_particles"] = (long long)fluid_count();
-  j["ghost_particles"] = sim.ghosts().size();
-  j["wall_particles"] = sim.walls().size();
+  j["ghost_particles"] = sim.domain().mold_ghosts;  // the mold's, every rank's together
+  j["wall_particles"] = sim.domain().mold_walls;
   j["leaked_particles"] = r.leaked;
   j["wall_contacts"] = (long long)ranks().sum(double(sim.wall_contacts()));
   j["max_wall_penetration_m"] = ranks().max(sim.max_wall_penetration());
@@ -740,7 +740,7 @@ nlohmann::json SolveRun::summary(const RunResult& r) const {
   if (ranks().ranks() > 1)
     for (const auto& [key, value] : ranks().summary()) j["mpi"][key] = value;
   // Upper bound: the particle count at the end times the steps (a fill grows from nothing).
-  const double particle_steps = double(r.steps) * (fluid_count() + double(sim.ghosts().size()));
+  const double particle_steps = double(r.steps) * (fluid_count() + double(sim.domain().mold_ghosts));
   j["particle_steps_per_second_upper"] = r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0;
   return j;
 }

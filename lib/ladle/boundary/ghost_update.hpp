@@ -139,9 +139,10 @@ ShepardSample shepard_sample(const Kernel& kernel, const Vec3& point, const SphS
 /// fluid add to a's sum: set dry without one.
 constexpr size_t kShepardWidth = 6;
 struct DeferredGhosts {
+  static constexpr std::uint32_t kNotHeld = ~std::uint32_t(0);
   std::vector<std::uint8_t> unread;
   std::vector<std::int32_t> slot;
-  std::vector<std::uint32_t> ghosts;  ///< the ghost of each slot
+  std::vector<std::uint32_t> ghosts;  ///< the ghost of each slot (kNotHeld: another rank's only)
   std::vector<double> sums;
   bool empty() const { return ghosts.empty(); }
 };
@@ -290,7 +291,8 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
 inline void finish_deferred_ghosts(GhostParticles& g, const DeferredGhosts& deferred, const TaitEos& eos,
                                    const GhostUpdateParameters& gp) {
   for (size_t k = 0; k < deferred.ghosts.size(); ++k)
-    assign_ghost(g, deferred.ghosts[k], normalised(get_sums(&deferred.sums[kShepardWidth * k])), eos, gp);
+    if (deferred.ghosts[k] != DeferredGhosts::kNotHeld)
+      assign_ghost(g, deferred.ghosts[k], normalised(get_sums(&deferred.sums[kShepardWidth * k])), eos, gp);
 }
 
 }  // namespace ladle

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "ladle/core/error.hpp"
 #include "ladle/core/hash.hpp"
@@ -44,6 +45,8 @@ Domain::Domain(const SolverSettings& s, const PointCloud& mesh) : settings(s) {
   fill_blocks_hydrostatic(blocks);
   set_box();
   init_ghost_values();
+  mold_ghosts = ghosts.size();
+  mold_walls = walls.size();
   time = s.start_time;
   heat_step_due = time;
 }
@@ -74,10 +77,12 @@ void Domain::add_mesh_particles(const PointCloud& mesh, std::vector<Vec3>& block
     switch (k) {
       case ParticleKind::Fluid: blocks.push_back(x); break;
       case ParticleKind::Wall:
+        walls.id.push_back(std::uint32_t(walls.x.size()));
         walls.x.push_back(x);
         if (s.thermal.enabled()) walls.area.push_back(measure[i]);
         break;
       case ParticleKind::Ghost:
+        ghosts.id.push_back(std::uint32_t(ghosts.x.size()));
         ghosts.x.push_back(x);
         ghosts.detecting_point.push_back(vec3(detect, i));
         ghosts.normal.push_back(vec3(normal, i));
@@ -158,15 +163,26 @@ void Domain::init_ghost_values() {
 }
 
 void Domain::reorder_ghosts(const std::vector<std::uint32_t>& order) {
-  auto reorder = [&](std::vector<Vec3>& f) {
-    std::vector<Vec3> t(f.size());
+  auto reorder = [&](auto& f) {
+    std::remove_reference_t<decltype(f)> t(f.size());
     for (size_t k = 0; k < order.size(); ++k) t[k] = f[order[k]];
     f.swap(t);
   };
-  // Only the fixed fields: the values are uniform until the first ghost update.
+  // Only the fixed fields: the values are uniform until the first ghost update (or are set
+  // again by it before they are read).
   reorder(ghosts.x);
   reorder(ghosts.detecting_point);
   reorder(ghosts.normal);
+  reorder(ghosts.id);
+}
+
+void Domain::hold_fixed_particles(const std::vector<std::uint8_t>& ghost_keep, const std::vector<std::uint8_t>& wall_keep,
+                                  const GhostParticles& more_ghosts, const WallParticles& more_walls) {
+  if (!whole_fingerprint_) whole_fingerprint_ = fingerprint_of_held();
+  ghosts.hold(ghost_keep, more_ghosts);
+  walls.hold(wall_keep, more_walls);
+  init_ghost_values();
+  ++fixed_revision;
 }
 
 Real Domain::particle_volume() const { return std::pow(settings.dx, settings.dimension); }
@@ -238,6 +254,10 @@ PointCloud Domain::snapshot(bool with_inlet) const {
 }
 
 std::uint64_t Domain::fixed_particles_fingerprint() const {
+  return whole_fingerprint_ ? *whole_fingerprint_ : fingerprint_of_held();
+}
+
+std::uint64_t Domain::fingerprint_of_held() const {
   std::uint64_t h = fnv1a64(ghosts.x.data(), ghosts.x.size() * sizeof(Vec3));
   h = fnv1a64(ghosts.detecting_point.data(), ghosts.detecting_point.size() * sizeof(Vec3), h);
   h = fnv1a64(walls.x.data(), walls.x.size() * sizeof(Vec3), h);
@@ -347,8 +367,8 @@ size_t Domain::memory_bytes() const {
   auto c = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   size_t b = fluid.memory_bytes();
   b += c(ghosts.x) + c(ghosts.detecting_point) + c(ghosts.normal) + c(ghosts.v) + c(ghosts.rho) + c(ghosts.p) +
-       c(ghosts.m) + c(ghosts.strain) + c(ghosts.active);
-  b += c(walls.x) + c(walls.area);
+       c(ghosts.m) + c(ghosts.strain) + c(ghosts.active) + c(ghosts.id);
+  b += c(walls.x) + c(walls.area) + c(walls.id);
   b += c(inlet.x) + c(inlet.v) + c(inlet.gate) + c(inlet.layer);
   return b;
 }

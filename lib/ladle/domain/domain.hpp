@@ -114,8 +114,19 @@ struct Domain {
   /// Sets every fluid particle's pressure, density and mass from its depth below `top` (the
   /// top row lies dx/2 below the surface): the blocks' initial state, also after relaxation.
   void set_fluid_hydrostatic(Real top);
-  /// Reorders the fixed ghosts (once, at start-up: cell order for the sums' memory reads).
+  /// Reorders the fixed ghosts (at start-up, and where the fixed particles a rank holds
+  /// change: cell order for the sums' memory reads).
   void reorder_ghosts(const std::vector<std::uint32_t>& order);
+  /// Several ranks: this rank keeps the fixed particles flagged in ghost_keep and wall_keep and
+  /// takes `more_ghosts` and `more_walls` from the others (parallel/mpi_exchange.hpp), each set
+  /// in the mesh's order; the ghosts' values start again as at rest. Counts in fixed_revision.
+  void hold_fixed_particles(const std::vector<std::uint8_t>& ghost_keep, const std::vector<std::uint8_t>& wall_keep,
+                            const GhostParticles& more_ghosts, const WallParticles& more_walls);
+  /// Counts the changes of the fixed particles held (hold_fixed_particles): a Stepper sorts
+  /// them and builds their grids again when it moves.
+  std::uint64_t fixed_revision = 0;
+  /// The mold's ghosts and Type I walls, every rank's together (the mesh's counts).
+  size_t mold_ghosts = 0, mold_walls = 0;
 
   /// Fluid and inlet particles with velocity, density, pressure, mass, kind, id (snapshot fields;
   /// with the energy equation also temperature, K, and solid_fraction).
@@ -130,7 +141,8 @@ struct Domain {
   /// throws StateFileError when the mesh or the particle layout changed.
   void write_state(StateWriter& out) const;
   void read_state(StateReader& in);
-  /// FNV-1a of the fixed particles' positions (ghosts, walls) and the gates' front layers.
+  /// FNV-1a of the fixed particles' positions (ghosts, walls) and the gates' front layers: of
+  /// the whole mold's, also once a rank holds only its part.
   std::uint64_t fixed_particles_fingerprint() const;
   /// Bytes held by the particle arrays (container capacities).
   size_t memory_bytes() const;
@@ -140,6 +152,8 @@ struct Domain {
   void fill_blocks_hydrostatic(const std::vector<Vec3>& blocks);
   void set_box();
   void init_ghost_values();
+  std::uint64_t fingerprint_of_held() const;
+  std::optional<std::uint64_t> whole_fingerprint_;  ///< set when a rank first holds only its part
 };
 
 }  // namespace ladle

@@ -22,6 +22,7 @@
 ///
 /// An MPI build implements this interface (parallel/mpi_exchange.hpp); nothing else in the
 /// step changes.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -59,6 +60,8 @@ class RankExchange {
   virtual void sum_in_place(std::vector<double>& values) const = 0;
   /// Replaces each rank's points and values by all ranks' (rank 0's first).
   virtual void gather_all(std::vector<Vec3>& points, std::vector<Real>& values) const = 0;
+  /// Replaces each rank's ids by the sorted union of all ranks' (without repeats).
+  virtual void union_all(std::vector<std::uint32_t>& ids) const = 0;
   /// Rank 0 receives every rank's points and fields (in rank order), the others an empty cloud.
   virtual PointCloud gather_to_root(const PointCloud& local) const = 0;
   /// What the exchange measured, for run_summary.json (empty on one rank). Collective.
@@ -85,6 +88,10 @@ class SingleRank final : public RankExchange {
   double sum(double local) const override { return local; }
   void sum_in_place(std::vector<double>&) const override {}
   void gather_all(std::vector<Vec3>&, std::vector<Real>&) const override {}
+  void union_all(std::vector<std::uint32_t>& ids) const override {
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  }
   PointCloud gather_to_root(const PointCloud& local) const override { return local; }
   void write_state(StateWriter&) const override {}
   void read_state(StateReader&) override {}

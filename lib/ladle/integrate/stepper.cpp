@@ -113,6 +113,7 @@ class PhasedStepper final : public Stepper {
   void fail_together(const Domain& dm, bool here, size_t i, const std::string& what, const std::string& advice = {}) const;
   /// The ghosts whose Shepard sums span ranks, for the current decomposition.
   void defer_shared_ghosts(const Domain& dm);
+  void fixed_grids(Domain& dm);
   SphSource fluid_source(const Domain& dm) const;
   /// Counts a put-back and keeps its depth in `deepest`, flags a leak.
   int guard_particle(FluidParticles& f, size_t i, double& deepest);
@@ -167,6 +168,7 @@ class PhasedStepper final : public Stepper {
   std::vector<Real> own_mass_;
   DeferredGhosts deferred_ghosts_;
   std::uint64_t deferred_for_ = ~std::uint64_t(0);  ///< the decomposition deferred_ghosts_ is for
+  std::uint64_t fixed_for_ = 0;  ///< the Domain's fixed_revision that the fixed grids are of
   std::vector<Real> shift_volume_;     ///< m / rho per fluid particle, for grad C
   // The energy equation: per fluid particle (cell order) T, k, mu, whether held, dH/dt; the
   // ghosts' (no conduction, the liquid's viscosity) and the inlet's; per wall Eq. (T4)'s sums
@@ -219,16 +221,6 @@ PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& g
   wall_grid_.configure(dm.lo, dm.hi, std::max(s.h, s.lj_r0), D, s.periodic_axis, 1);
   if (kShepardGrid) shepard_grid_.configure(dm.lo, dm.hi, 2.0 * s.h, D, -1, 1);
 
-  // Ghosts and walls never move: sort them by cell once so their sums read memory in order.
-  ghost_grid_.build(dm.ghosts.x);
-  dm.reorder_ghosts(ghost_grid_.order());
-  ghost_grid_.build(dm.ghosts.x);
-  wall_grid_.build(dm.walls.x);
-  // Static grids, marked once: a fluid particle away from the mold skips their stencils.
-  ghost_grid_.mark_stencils_with_particles();
-  wall_grid_.mark_stencils_with_particles();
-  ghost_cells_.assign(ghost_search_grid(), dm.ghosts);
-
   thermal_ = s.thermal.enabled();
   if (thermal_) {
     if (!fused_ || !dm.enthalpy_curve)
@@ -236,13 +228,32 @@ PhasedStepper<Kernel, D, Periodic>::PhasedStepper(Domain& dm, const WallGuard& g
     curve_ = &*dm.enthalpy_curve;
     heat_interval_ = heat_step_interval(s);
     half_space_sum_ = half_space_kernel_sum(wall_kernel_, s.dx, D);
+    wall_heat_grid_.configure(dm.lo, dm.hi, wall_kernel_.support(), D, s.periodic_axis, 1);
+  }
+  fixed_grids(dm);
+}
+
+/// Ghosts and walls never move: sorted by cell so that their sums read memory in order, in
+/// grids marked once, so that a fluid particle away from the mold skips their stencils. Again
+/// where the fixed particles a rank holds change (Domain::hold_fixed_particles).
+template <class Kernel, int D, bool Periodic>
+void PhasedStepper<Kernel, D, Periodic>::fixed_grids(Domain& dm) {
+  ghost_grid_.build(dm.ghosts.x);
+  dm.reorder_ghosts(ghost_grid_.order());
+  ghost_grid_.build(dm.ghosts.x);
+  wall_grid_.build(dm.walls.x);
+  ghost_grid_.mark_stencils_with_particles();
+  wall_grid_.mark_stencils_with_particles();
+  ghost_cells_.assign(ghost_search_grid(), dm.ghosts);
+  if (thermal_) {
     ghost_temperature_.assign(dm.ghosts.size(), 0.0);
     ghost_conductivity_.assign(dm.ghosts.size(), 0.0);
-    ghost_viscosity_.assign(dm.ghosts.size(), s.viscosity);
-    wall_heat_grid_.configure(dm.lo, dm.hi, wall_kernel_.support(), D, s.periodic_axis, 1);
+    ghost_viscosity_.assign(dm.ghosts.size(), s_.viscosity);
     wall_heat_grid_.build(dm.walls.x);
     wall_heat_grid_.mark_stencils_with_particles();
   }
+  fixed_for_ = dm.fixed_revision;
+  deferred_for_ = ~std::uint64_t(0);
 }
 
 template <class Kernel, int D, bool Periodic>
@@ -255,6 +266,7 @@ void PhasedStepper<Kernel, D, Periodic>::step(Domain& dm, Real dt_cap) {
   };
   PhaseTimes& times = dm.times;
   ranks_.exchange_halo(dm);
+  if (fixed_for_ != dm.fixed_revision) timed(times.sort, [&] { fixed_grids(dm); });
   timed(times.sort, [&] { sort(dm); });
   heat_step_ = thermal_ && dm.time >= dm.heat_step_due;
   if (heat_step_) dm.heat_step_due = dm.time + heat_interval_;
@@ -429,12 +441,21 @@ void PhasedStepper<Kernel, D, Periodic>::defer_shared_ghosts(const Domain& dm) {
   d.slot.assign(g.size(), -1);
   d.unread.assign(g.size(), 0);
   d.ghosts.clear();
+  std::vector<std::uint32_t> mine, shared_ids;  // this rank's shared ghosts; their ids
   for (size_t a = 0; a < g.size(); ++a) {
     const bool shared = !ranks_.sums_are_local(g.detecting_point[a], g.x[a]);
     d.unread[a] = !ranks_.within_reach(g.x[a]) && !(shared && ranks_.within_reach(g.detecting_point[a]));
     if (!shared) continue;
-    d.slot[a] = std::int32_t(d.ghosts.size());
-    d.ghosts.push_back(std::uint32_t(a));
+    mine.push_back(std::uint32_t(a));
+    shared_ids.push_back(g.id[a]);
+  }
+  // A slot for every ghost that any rank shares, in the mesh's order: each rank holds only its
+  // part of the ghosts, and the ranks' sums are added slot by slot.
+  ranks_.union_all(shared_ids);
+  d.ghosts.assign(shared_ids.size(), DeferredGhosts::kNotHeld);
+  for (std::uint32_t a : mine) {
+    d.slot[a] = std::int32_t(std::lower_bound(shared_ids.begin(), shared_ids.end(), g.id[a]) - shared_ids.begin());
+    d.ghosts[size_t(d.slot[a])] = a;
   }
   d.sums.assign(kShepardWidth * d.ghosts.size(), 0.0);
   deferred_for_ = ranks_.decomposition();

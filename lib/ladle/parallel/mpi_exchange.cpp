@@ -118,6 +118,35 @@ void zoltan_geometry(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR l
   *ierr = ZOLTAN_OK;
 }
 
+/// A fixed particle's fields for the exchange after a new decomposition: a tag, then a
+/// ghost's x, detecting point, normal and id, or a wall's x, area (NaN where not kept) and id.
+constexpr double kGhostTag = 0, kWallTag = 1;
+constexpr int kGhostFields = 1 + 3 + 3 + 3 + 1, kWallFields = 1 + 3 + 1 + 1;
+
+void pack_ghost(const GhostParticles& g, size_t a, std::vector<double>& out) {
+  const Vec3 &x = g.x[a], &d = g.detecting_point[a], &n = g.normal[a];
+  out.insert(out.end(), {kGhostTag, x[0], x[1], x[2], d[0], d[1], d[2], n[0], n[1], n[2], double(g.id[a])});
+}
+void pack_wall(const WallParticles& w, size_t k, std::vector<double>& out) {
+  const Vec3& x = w.x[k];
+  const double area = w.area.empty() ? std::numeric_limits<double>::quiet_NaN() : w.area[k];
+  out.insert(out.end(), {kWallTag, x[0], x[1], x[2], area, double(w.id[k])});
+}
+/// Appends the fixed particle at `in` to `g` or `w`; returns the fields it took.
+int unpack_fixed(const double* in, GhostParticles& g, WallParticles& w) {
+  if (in[0] == kGhostTag) {
+    g.x.emplace_back(in[1], in[2], in[3]);
+    g.detecting_point.emplace_back(in[4], in[5], in[6]);
+    g.normal.emplace_back(in[7], in[8], in[9]);
+    g.id.push_back(std::uint32_t(in[10]));
+    return kGhostFields;
+  }
+  w.x.emplace_back(in[1], in[2], in[3]);
+  if (!std::isnan(in[4])) w.area.push_back(in[4]);
+  w.id.push_back(std::uint32_t(in[5]));
+  return kWallFields;
+}
+
 /// A wet ghost's Shepard sum costs about a third of a fluid particle's step (docs/performance.md:
 /// the ghost phase against the rates in the 3D benchmark); a dry one, a lookup.
 constexpr float kGhostWork = 0.3f;
@@ -171,6 +200,11 @@ struct MpiExchange::Impl {
   long long halo_copies = 0, owned_steps = 0;
   int decompositions = 0;
   mutable double reduce_clock = 0;
+  // The fixed particles: false while this rank still holds the whole mold's (as built from the
+  // mesh, until the first step), then those within fixed_reach of its box.
+  bool fixed_partitioned = false;
+  double fixed_reach = 0;  // 2 supports: every neighbour of a halo copy
+  size_t fixed_held = 0, fixed_in_mold = 0;  // this rank's (at the last partition); the mold's
   // Scratch.
   std::vector<std::vector<double>> send;
   std::vector<double> sendbuf, recvbuf;
@@ -224,13 +258,14 @@ struct MpiExchange::Impl {
       o.x.insert(o.x.end(), {f.x[i][0], f.x[i][1], f.x[i][2]});
       o.w.push_back(fluid_weight);
     }
-    // The ghosts are on every rank. A wet one costs its Shepard sum: the rank that owns its
-    // detecting point adds it with `wet_ghost_weight`. Every ghost, wet or dry, adds a little
-    // (each rank every size-th), so that an empty mold is shared by its surface.
+    // A wet ghost costs its Shepard sum: the rank that owns its detecting point adds it with
+    // `wet_ghost_weight`. Every ghost, wet or dry, adds a little (the rank that owns its place,
+    // or, while every rank holds them all, each rank every size-th), so that an empty mold is
+    // shared by its surface.
     const GhostParticles& g = dm.ghosts;
     for (size_t a = 0; a < g.size(); ++a) {
       const bool wet = wet_ghost_weight > 0 && g.active[a] && owner(g.detecting_point[a]) == rank;
-      const bool share = a % size_t(size) == size_t(rank);
+      const bool share = fixed_partitioned ? owner(g.x[a]) == rank : a % size_t(size) == size_t(rank);
       if (!wet && !share) continue;
       o.x.insert(o.x.end(), {g.x[a][0], g.x[a][1], g.x[a][2]});
       o.w.push_back((wet ? wet_ghost_weight : 0.0f) + (share ? kDryGhostWork : 0.0f));
@@ -274,6 +309,55 @@ struct MpiExchange::Impl {
     ++decompositions;
   }
 
+  /// Whether a rank with box `b` holds a fixed particle at x (a ghost: or its detecting point).
+  bool holds(const RankBox& b, const Vec3& x) const { return b.distance2(x, dim) < fixed_reach * fixed_reach; }
+  bool holds(const RankBox& b, const Vec3& x, const Vec3& detecting_point) const {
+    return holds(b, x) || holds(b, detecting_point);
+  }
+
+  /// Keeps the fixed particles within reach of this rank's box; after a new decomposition
+  /// (`old`: the boxes before it), each rank sends those whose place it owned to the ranks
+  /// that reach them now and did not before, so that each rank ends with the fixed particles
+  /// within reach of its new box, in the mesh's order (Domain::hold_fixed_particles), the same
+  /// set whichever decompositions came before. Collective.
+  void partition_fixed(Domain& dm, const std::vector<RankBox>* old) {
+    const GhostParticles& g = dm.ghosts;
+    const WallParticles& w = dm.walls;
+    const RankBox& mine = boxes[size_t(rank)];
+    std::vector<std::uint8_t> keep_ghost(g.size()), keep_wall(w.size());
+    for (size_t a = 0; a < g.size(); ++a) keep_ghost[a] = holds(mine, g.x[a], g.detecting_point[a]);
+    for (size_t k = 0; k < w.size(); ++k) keep_wall[k] = holds(mine, w.x[k]);
+    send.assign(size_t(size), {});
+    if (old) {
+      auto owned_before = [&](const Vec3& x) {
+        for (int q = 0; q < size; ++q)
+          if ((*old)[size_t(q)].contains(x, dim)) return q == rank;
+        return false;
+      };
+      for (size_t a = 0; a < g.size(); ++a) {
+        if (!owned_before(g.x[a])) continue;
+        for (int q = 0; q < size; ++q)
+          if (q != rank && holds(boxes[size_t(q)], g.x[a], g.detecting_point[a]) &&
+              !holds((*old)[size_t(q)], g.x[a], g.detecting_point[a]))
+            pack_ghost(g, a, send[size_t(q)]);
+      }
+      for (size_t k = 0; k < w.size(); ++k) {
+        if (!owned_before(w.x[k])) continue;
+        for (int q = 0; q < size; ++q)
+          if (q != rank && holds(boxes[size_t(q)], w.x[k]) && !holds((*old)[size_t(q)], w.x[k]))
+            pack_wall(w, k, send[size_t(q)]);
+      }
+    }
+    all_to_all();
+    GhostParticles more_ghosts;
+    WallParticles more_walls;
+    for (size_t k = 0; k < recvbuf.size();) k += size_t(unpack_fixed(&recvbuf[k], more_ghosts, more_walls));
+    dm.hold_fixed_particles(keep_ghost, keep_wall, more_ghosts, more_walls);
+    fixed_partitioned = true;
+    fixed_held = dm.ghosts.size() + dm.walls.size();
+    fixed_in_mold = dm.mold_ghosts + dm.mold_walls;
+  }
+
   /// Moves every own particle outside this rank's box to its owner.
   void send_leavers(FluidParticles& f) {
     send.assign(size_t(size), {});
@@ -299,7 +383,7 @@ struct MpiExchange::Impl {
     const double work_time = std::max(wall_since - waiting_since, 1e-12);
     double wet = 0;
     for (size_t a = 0; a < dm.ghosts.size(); ++a) wet += dm.ghosts.active[a] && owner(dm.ghosts.detecting_point[a]) == rank;
-    const double count = double(dm.fluid.size()) + kGhostWork * wet + kDryGhostWork * double(dm.ghosts.size()) / size;
+    const double count = double(dm.fluid.size()) + kGhostWork * wet + kDryGhostWork * double(dm.mold_ghosts) / size;
     const double mine = balance == BalanceBy::StepTime ? work_time : count;
     const double rate = work_time / std::max(count, 1.0);  // s per unit of counted work here
     double local[2] = {mine, rate}, largest[2], total[2];
@@ -311,7 +395,9 @@ struct MpiExchange::Impl {
     // (a slow rank's particles weigh more, so it gets fewer); by count, one.
     const double mean_rate = total[1] / size;
     const double cost = balance == BalanceBy::StepTime && mean_rate > 0 ? rate / mean_rate : 1.0;
+    const std::vector<RankBox> old = boxes;
     bisect(dm, nullptr, float(cost), float(cost) * kGhostWork);
+    if (fixed_partitioned) partition_fixed(dm, &old);
     send_leavers(dm.fluid);
   }
 };
@@ -323,6 +409,7 @@ MpiExchange::MpiExchange(const SolverSettings& s) : impl_(std::make_unique<Impl>
   MPI_Comm_size(m.comm, &m.size);
   m.dim = s.dimension;
   m.support = 2.0 * s.h;
+  m.fixed_reach = 2.0 * m.support;
   m.balance = s.balance;
   m.threshold = s.rebalance_threshold;
   m.interval = s.rebalance_interval;
@@ -355,6 +442,7 @@ bool MpiExchange::within_reach(const Vec3& x) const {
 /// the bisection, then keeps those inside its box (no particle travels).
 void MpiExchange::start(Domain& dm) {
   Impl& m = *impl_;
+  if (m.fixed_partitioned) throw std::logic_error("MpiExchange::start: the ranks hold their parts already");
   FluidParticles& f = dm.fluid;
   std::vector<std::uint8_t> share(f.size(), 0);
   for (size_t i = size_t(m.rank); i < f.size(); i += size_t(m.size)) share[i] = 1;
@@ -368,6 +456,7 @@ void MpiExchange::start(Domain& dm) {
 void MpiExchange::exchange_halo(Domain& dm) {
   Impl& m = *impl_;
   const double t0 = MPI_Wtime();
+  if (!m.fixed_partitioned) m.partition_fixed(dm, nullptr);  // the first step, or the first after a resume
   FluidParticles& f = dm.fluid;
   const size_t n = f.size();
   const double s2 = m.support * m.support;
@@ -413,6 +502,23 @@ void MpiExchange::sum_in_place(std::vector<double>& values) const {
   if (!values.empty())
     check(MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, impl_->comm),
           "MPI_Allreduce");
+  impl_->reduce_s += MPI_Wtime() - t0;
+  impl_->waiting_since += MPI_Wtime() - t0;
+}
+
+void MpiExchange::union_all(std::vector<std::uint32_t>& ids) const {
+  const Impl& m = *impl_;
+  const double t0 = MPI_Wtime();
+  int n = int(ids.size());
+  std::vector<int> counts(size_t(m.size)), displ(size_t(m.size), 0);
+  check(MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, m.comm), "MPI_Allgather");
+  for (int q = 1; q < m.size; ++q) displ[size_t(q)] = displ[size_t(q) - 1] + counts[size_t(q) - 1];
+  std::vector<std::uint32_t> all(size_t(displ.back() + counts.back()));
+  check(MPI_Allgatherv(ids.data(), n, MPI_UINT32_T, all.data(), counts.data(), displ.data(), MPI_UINT32_T, m.comm),
+        "MPI_Allgatherv");
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  ids.swap(all);
   impl_->reduce_s += MPI_Wtime() - t0;
   impl_->waiting_since += MPI_Wtime() - t0;
 }
@@ -476,15 +582,22 @@ std::vector<std::pair<std::string, double>> MpiExchange::summary() const {
   const Impl& m = *impl_;
   double seconds[4] = {m.halo_s, m.migrate_s, m.reduce_s, m.gather_s}, slowest[4];
   MPI_Allreduce(seconds, slowest, 4, MPI_DOUBLE, MPI_MAX, m.comm);
-  double counts[2] = {double(m.halo_copies), double(m.owned_steps)}, totals[2];
-  MPI_Allreduce(counts, totals, 2, MPI_DOUBLE, MPI_SUM, m.comm);
+  double counts[3] = {double(m.halo_copies), double(m.owned_steps), double(m.fixed_held)}, totals[3];
+  MPI_Allreduce(counts, totals, 3, MPI_DOUBLE, MPI_SUM, m.comm);
+  const double held = double(m.fixed_held);
+  double most = held;
+  MPI_Allreduce(&held, &most, 1, MPI_DOUBLE, MPI_MAX, m.comm);
+  const double in_mold = std::max(double(m.fixed_in_mold), 1.0);
   return {{"ranks", double(m.size)},
           {"halo_seconds", slowest[0]},
           {"migrate_seconds", slowest[1]},
           {"reduce_seconds", slowest[2]},
           {"gather_seconds", slowest[3]},
           {"halo_copies_per_own_particle", totals[1] > 0 ? totals[0] / totals[1] : 0.0},
-          {"decompositions", double(m.decompositions)}};
+          {"decompositions", double(m.decompositions)},
+          // Ghosts and Type I walls a rank holds, as a share of the mold's (at the last decomposition).
+          {"fixed_particles_held_largest_share", most / in_mold},
+          {"fixed_particles_held_mean_share", totals[2] / m.size / in_mold}};
 }
 
 std::pair<Vec3, Vec3> MpiExchange::box(int q) const {

@@ -5,11 +5,13 @@
 /// The decomposition: recursive coordinate bisection by Zoltan (Devine et al. 2002; the
 /// partitioner PySPH uses) of the fluid and the ghosts, weighted by their work. Each rank
 /// owns the fluid inside its box; the boxes tile space (the outer ones reach to infinity), so
-/// every point has one owner. The fixed particles (ghosts, Type I walls) and the inlet layers
-/// are on every rank, which computes only what its own fluid reads: a ghost's Shepard sum
-/// that spans ranks is added over them (RankExchange::sum_in_place), an inlet layer becomes
-/// fluid on the rank that owns its place. Memory for the fixed particles is therefore not
-/// divided (docs/architecture.md, "MPI ranks").
+/// every point has one owner. A rank holds the fixed particles (ghosts, Type I walls) within
+/// two kernel supports of its box (a ghost: or of its detecting point), every neighbour its own
+/// fluid and its halo copies have; at each new decomposition they move to the ranks that reach
+/// them now. A ghost's Shepard sum that spans ranks is added over them
+/// (RankExchange::sum_in_place). The inlet layers, a few hundred particles placed each step
+/// from the gates' progress, are on every rank; an inlet layer becomes fluid on the rank that
+/// owns its place (docs/architecture.md, "MPI ranks").
 ///
 /// Each step (integrate/rank_exchange.hpp): the halo, copies of every particle within the
 /// kernel support 2h of another rank's box, goes to that rank before the sort; after the
@@ -70,6 +72,7 @@ class MpiExchange final : public RankExchange {
   double sum(double local) const override;
   void sum_in_place(std::vector<double>& values) const override;
   void gather_all(std::vector<Vec3>& points, std::vector<Real>& values) const override;
+  void union_all(std::vector<std::uint32_t>& ids) const override;
   PointCloud gather_to_root(const PointCloud& local) const override;
   void write_state(StateWriter& out) const override;
   void read_state(StateReader& in) override;

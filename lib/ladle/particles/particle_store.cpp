@@ -3,6 +3,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace ladle {
 namespace {
 template <class T, class S>
@@ -23,7 +25,50 @@ void remove_at(std::vector<T>& f, size_t i) {
   f[i] = f.back();
   f.pop_back();
 }
+
+/// The kept entries of `field` (keep[k] != 0), then `more`'s, in the order `by_id` gives.
+template <class T>
+void hold_field(std::vector<T>& field, const std::vector<std::uint8_t>& keep, const std::vector<T>& more,
+                const std::vector<std::uint32_t>& by_id) {
+  if (field.empty() && more.empty()) return;  // a field this run does not keep
+  std::vector<T> joined;
+  joined.reserve(by_id.size());
+  for (size_t k = 0; k < field.size(); ++k)
+    if (keep[k]) joined.push_back(field[k]);
+  joined.insert(joined.end(), more.begin(), more.end());
+  field.clear();
+  for (std::uint32_t k : by_id) field.push_back(joined[k]);
+  field.shrink_to_fit();
+}
+
+/// The order by id of the kept ids followed by `more`'s.
+std::vector<std::uint32_t> order_by_id(const std::vector<std::uint32_t>& id, const std::vector<std::uint8_t>& keep,
+                                       const std::vector<std::uint32_t>& more) {
+  std::vector<std::uint32_t> joined;
+  for (size_t k = 0; k < id.size(); ++k)
+    if (keep[k]) joined.push_back(id[k]);
+  joined.insert(joined.end(), more.begin(), more.end());
+  std::vector<std::uint32_t> order(joined.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return joined[a] < joined[b]; });
+  return order;
+}
 }  // namespace
+
+void GhostParticles::hold(const std::vector<std::uint8_t>& keep, const GhostParticles& more) {
+  const std::vector<std::uint32_t> by_id = order_by_id(id, keep, more.id);
+  hold_field(x, keep, more.x, by_id);
+  hold_field(detecting_point, keep, more.detecting_point, by_id);
+  hold_field(normal, keep, more.normal, by_id);
+  hold_field(id, keep, more.id, by_id);
+}
+
+void WallParticles::hold(const std::vector<std::uint8_t>& keep, const WallParticles& more) {
+  const std::vector<std::uint32_t> by_id = order_by_id(id, keep, more.id);
+  hold_field(x, keep, more.x, by_id);
+  hold_field(area, keep, more.area, by_id);
+  hold_field(id, keep, more.id, by_id);
+}
 
 void FluidParticles::resize(size_t n) {
   x.resize(n, Vec3::Zero());

@@ -81,8 +81,14 @@ struct GhostParticles {
   std::vector<std::array<Real, 6>> strain;
   /// 1 where fluid lies near the detecting point and within the ghost's support this step
   std::vector<std::uint8_t> active;
+  /// The ghost's place among the mesh's ghosts, fixed. With several ranks each holds only the
+  /// ghosts within reach of its subdomain, in the order these give (parallel/mpi_exchange.hpp).
+  std::vector<std::uint32_t> id;
   Real volume = 0.0;                  ///< dx^d
   size_t size() const { return x.size(); }
+  /// Keeps the ghosts with keep[a] != 0 and appends `more`'s, ordered by id: the fixed fields
+  /// only (x, detecting_point, normal, id); the values are to be set again.
+  void hold(const std::vector<std::uint8_t>& keep, const GhostParticles& more);
 };
 
 /// Type I particles: only their places enter Eq. (16). The mesh's normals of them
@@ -93,7 +99,10 @@ struct WallParticles {
   /// m2 (2D: m), the mold surface each stands for (the mesh's measure): with the energy
   /// equation only, for the heat the metal gives the mold; otherwise empty.
   std::vector<Real> area;
+  std::vector<std::uint32_t> id;  ///< its place among the mesh's walls (as GhostParticles::id)
   size_t size() const { return x.size(); }
+  /// As GhostParticles::hold: x, area (where kept) and id.
+  void hold(const std::vector<std::uint8_t>& keep, const WallParticles& more);
 };
 
 struct InletParticles {
