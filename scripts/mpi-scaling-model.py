@@ -11,7 +11,8 @@ measurements in its folder (default out/bench-mpi):
   t_cell   s per cavity cell of one air detection (every rank runs the whole detection)
 
 Per step, for n = 10 M / 64 fluid particles a rank (weak scaling: the same n on every P):
-  compute   t_p n (1 + f)                     the copies' rates are computed and dropped
+  compute   t_p n (1 + (1 - r) f)             the copies are the rates' sources only (since
+            2026-12-22): they cost the step's other phases, r being the rates' share of it
   halo      2 (neighbours + P) alpha + f n 144 B / beta      alltoall counts and the copies
   migrate   (neighbours + P) alpha (the movers are few)
   reduce    12 reductions x ceil(log2 P) x alpha (dt, diagnostics, stop flags, Shepard sums)
@@ -33,6 +34,7 @@ folder = sys.argv[1] if len(sys.argv) > 1 else "out/bench-mpi"
 one = json.load(open(os.path.join(folder, "summary-1_rank,_1_thread.json")))
 t_p = one["wall_seconds"] / (one["steps"] * one["fluid_particles"])
 ph = one["phase_seconds"]
+rates_share = ph["rates"] / one["wall_seconds"]
 # The bench's cavity: its cells at dx/2 (the tank of data/molds/dam_break_tank.stl, mm).
 dx = 2.5e-3
 cells = (343.9e-3 * 143.875e-3 * 57.15e-3) / (dx / 2) ** 3
@@ -46,7 +48,7 @@ for path in glob.glob(os.path.join(folder, "summary-halo-*.json")):
     p = int(path.rsplit("-", 1)[1].split(".")[0])
     measured[p] = json.load(open(path))["mpi"]["halo_copies_per_own_particle"]
 print(f"inputs: t_p = {t_p * 1e6:.3f} us per particle-step (1 rank, 1 thread), t_cell = {t_cell * 1e9:.1f} ns per "
-      f"cavity cell and detection, alpha = {alpha * 1e6:.2f} us, beta = {beta / 1e9:.2f} GB/s; measured halo "
+      f"cavity cell and detection, rates {100 * rates_share:.0f} % of the step, alpha = {alpha * 1e6:.2f} us, beta = {beta / 1e9:.2f} GB/s; measured halo "
       + ", ".join(f"{p}: {measured[p]:.3f}" for p in sorted(measured)))
 
 n = 10e6 / 64
@@ -64,7 +66,7 @@ def halo_fraction(p):
 def step(p, with_air):
     f = halo_fraction(p)
     neighbours = min(26, 3 ** min(int(round(math.log2(p))), 3) - 1) if p > 1 else 0
-    comp = t_p * n * (1 + f)
+    comp = t_p * n * (1 + (1 - rates_share) * f)
     halo = (2 * (neighbours + p) * alpha + f * n * 144 / beta) if p > 1 else 0.0
     migrate = (neighbours + p) * alpha if p > 1 else 0.0
     reduce = 12 * math.ceil(math.log2(p)) * alpha if p > 1 else 0.0

@@ -233,6 +233,33 @@ void fused_matches_general() {
   }
 }
 
+// Targets marked inactive (on MPI ranks, the halo copies) are skipped and written zero; every
+// other target's rates are the same to the bit as without the mask.
+template <int D>
+void inactive_targets_are_skipped() {
+  RateFixture<D> fx(false);
+  const size_t n = fx.size();
+  ThreadPartition partition;
+  std::vector<double> drho_all, drho_masked(n);
+  std::vector<Vec3> a_all, a_masked(n);
+  fx.template fused<double>(drho_all, a_all, partition);
+  std::vector<std::uint8_t> own(n);
+  for (size_t i = 0; i < n; ++i) own[i] = i % 3 != 0;
+  SphTargets t = fx.targets();
+  t.active = own.data();
+  fused_rates<D, false, CubicSpline, 2, double>(fx.k, t, 0, n, fx.sources(), &fx.wall_grid, fx.walls.data(), fx.mp,
+                                                fx.diffusion, drho_masked.data(), a_masked.data(), partition);
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(drho_masked[i], own[i] ? drho_all[i] : 0.0) << "particle " << i;
+    ASSERT_EQ(a_masked[i], own[i] ? a_all[i] : Vec3::Zero()) << "particle " << i;
+    if (!own[i]) {
+      ASSERT_NE(a_all[i], Vec3::Zero());  // the skipped ones did have rates
+    }
+  }
+}
+TEST(FluidRates, InactiveTargetsAreSkippedAndTheOthersUnchanged2D) { inactive_targets_are_skipped<2>(); }
+TEST(FluidRates, InactiveTargetsAreSkippedAndTheOthersUnchanged3D) { inactive_targets_are_skipped<3>(); }
+
 // The mixed-precision loop (float pair terms) against the double one, on still water and on a
 // splashing state. The bounds are what matters to a step: an acceleration error far below
 // gravity, and a density-rate error that moves rho by far less than the 0.1 % of a weakly

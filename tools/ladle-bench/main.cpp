@@ -264,7 +264,7 @@ int run_on_ranks(const BenchCase& c, int steps_override, PairPrecision precision
   for (int k = 0; k < steps; ++k) sim.step();
   const double wall = ranks.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const double fluid = ranks.sum(double(sim.fluid().size()));
-  const double total = fluid + double(sim.ghosts().size() + sim.walls().size());
+  const double total = fluid + double(sim.domain().mold_ghosts + sim.domain().mold_walls);  // a rank holds its part
   const auto summary = ranks.summary();
   if (mpi.rank() != 0) return 0;
   const auto& ph = sim.phase_times();

@@ -10,7 +10,9 @@
 ///                  flagged in FluidParticles::copy. They carry the half-step state, so the
 ///                  predictor gives them the values their owner computes (x, v, rho, p, m,
 ///                  1/rho, p/rho^2), and the ghosts' Shepard sums, the inlet pressure and the
-///                  rates read them as neighbours
+///                  rates read them as neighbours (the rates are not computed for them). On
+///                  its first call a rank keeps the fixed particles within reach of its box
+///                  only (Domain::hold_fixed_particles); migrate moves them with the boxes
 ///   sum_in_place   the Shepard sums of the ghosts and inlet particles whose neighbourhood
 ///                  spans ranks (sums_are_local false): each rank adds its own fluid's part
 ///   min/max/sum    global reductions: the time step, the diagnostics, the wall contacts

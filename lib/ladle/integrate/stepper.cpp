@@ -166,6 +166,7 @@ class PhasedStepper final : public Stepper {
   // Several ranks: the fluid's masses with the halo copies' set to zero (a Shepard sum that
   // spans ranks adds each rank's own particles once), and the ghosts whose sums span ranks.
   std::vector<Real> own_mass_;
+  std::vector<std::uint8_t> own_;  ///< 1 for an own particle, 0 for a halo copy (the rates' targets)
   DeferredGhosts deferred_ghosts_;
   std::uint64_t deferred_for_ = ~std::uint64_t(0);  ///< the decomposition deferred_ghosts_ is for
   std::uint64_t fixed_for_ = 0;  ///< the Domain's fixed_revision that the fixed grids are of
@@ -420,7 +421,11 @@ void PhasedStepper<Kernel, D, Periodic>::ghosts(Domain& dm) {
   // ranks (the deferred ghosts, every inlet particle) the ranks' sums are added before use.
   const FluidParticles& f = dm.fluid;
   own_mass_.resize(f.size());
-  for (size_t i = 0; i < f.size(); ++i) own_mass_[i] = f.copy[i] ? 0.0 : f.m[i];
+  own_.resize(f.size());
+  for (size_t i = 0; i < f.size(); ++i) {
+    own_mass_[i] = f.copy[i] ? 0.0 : f.m[i];
+    own_[i] = !f.copy[i];
+  }
   shepard_src.m = own_mass_.data();
   SphSource own_src = fluid_src;
   own_src.m = own_mass_.data();
@@ -478,7 +483,10 @@ void PhasedStepper<Kernel, D, Periodic>::rates(Domain& dm) {
                             inlet_inv_rho_.data(), inlet_p_rho2_.data(), inlet_temperature_.data(),
                             inlet_conductivity_.data(), inlet_viscosity_.data()};
   const std::array<SphSource, 3> sources{fluid_source(dm), ghost_src, inlet_src};
-  const SphTargets ft{&fluid_grid_, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), nullptr,
+  // Several ranks: the halo copies are sources only (32 % more rate work at 64 ranks otherwise,
+  // docs/performance.md, "MPI ranks").
+  const std::uint8_t* own = ranks_.ranks() > 1 ? own_.data() : nullptr;
+  const SphTargets ft{&fluid_grid_, f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), own,
                       fluid_temperature_.data(), fluid_conductivity_.data(), fluid_viscosity_.data()};
   if (thermal_) {  // the energy equation's instances of the fused loop: Eq. (T3) on heat steps
     const Vec3* wx = dm.walls.x.data();

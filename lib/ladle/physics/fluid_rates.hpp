@@ -37,7 +37,9 @@ struct SphTargets {
   const Real* rho = nullptr;
   const Real* p = nullptr;
   const Real* m = nullptr;
-  const std::uint8_t* active = nullptr;  ///< skip targets with 0 (inactive ghosts)
+  /// skip targets with 0: inactive ghosts; on MPI ranks, the fluid's halo copies, whose owner
+  /// computes their rates (their a and drho are written 0)
+  const std::uint8_t* active = nullptr;
   // The energy equation (the fused loop's heat instances): as in SphSource.
   const Real* temperature = nullptr;
   const Real* conductivity = nullptr;
@@ -286,6 +288,12 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
     const auto share = partition.range(end - begin, thread, team);
     const double start = omp_get_wtime();
     for (size_t i = begin + share.first; i < begin + share.second; ++i) {
+      if (t.active && !t.active[i]) {  // a target whose rates no one reads (a halo copy)
+        drho_out[i] = 0.0;
+        a_out[i] = Vec3::Zero();
+        if constexpr (kConduction) dh_out[i] = 0.0;
+        continue;
+      }
       const double xi0 = t.x[i][0], xi1 = t.x[i][1], xi2 = t.x[i][2];
       const double vi0 = t.v[i][0], vi1 = t.v[i][1], vi2 = t.v[i][2];
       const double rhoi = t.rho[i];
