@@ -27,7 +27,7 @@ function(ladle_test module)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core io kernels neighbors physics thermal voids air boundary inlet domain integrate geometry analysis render validation tools fuzz)
+foreach(module core io kernels neighbors particles physics thermal voids air boundary inlet domain integrate geometry analysis render validation tools fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

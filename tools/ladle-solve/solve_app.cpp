@@ -399,14 +399,7 @@ bool SolveRun::resume_from_other_ranks() {
         throw InputError(path.string(), "--resume", e.what());
       }
       const FluidParticles& f = sim_->fluid();
-      for (size_t i = 0; i < f.size(); ++i) {
-        const size_t k = whole.push(f.x[i], f.v[i], f.rho[i], f.m[i], f.id[i]);
-        whole.v_half[k] = f.v_half[i];
-        whole.a[k] = f.a[i];
-        whole.rho_half[k] = f.rho_half[i];
-        whole.drho[k] = f.drho[i];
-        whole.p[k] = f.p[i];
-      }
+      for (size_t i = 0; i < f.size(); ++i) whole.append_from(f, i);
       leaks.insert(leaks.end(), sim_->leaks().begin(), sim_->leaks().end());
       contacts += sim_->wall_contacts();
       deepest = std::max(deepest, sim_->max_wall_penetration());

@@ -63,30 +63,6 @@ void unpack(const double* in, FluidParticles& f) {
   f.p[i] = in[15];
 }
 
-/// Keeps the particles with keep[i] != 0, in their order.
-void keep_only(FluidParticles& f, const std::vector<std::uint8_t>& keep) {
-  size_t out = 0;
-  for (size_t i = 0; i < f.size(); ++i) {
-    if (!keep[i]) continue;
-    if (out != i) {
-      f.x[out] = f.x[i];
-      f.v[out] = f.v[i];
-      f.v_half[out] = f.v_half[i];
-      f.a[out] = f.a[i];
-      f.rho[out] = f.rho[i];
-      f.rho_half[out] = f.rho_half[i];
-      f.drho[out] = f.drho[i];
-      f.p[out] = f.p[i];
-      f.m[out] = f.m[i];
-      f.id[out] = f.id[i];
-      if (f.with_strain) f.strain[out] = f.strain[i];
-    }
-    ++out;
-  }
-  f.copy.clear();
-  f.resize(out);
-}
-
 /// Zoltan's view of the objects to bisect: points with weights.
 struct ZoltanObjects {
   int dim = 3;
@@ -370,7 +346,7 @@ struct MpiExchange::Impl {
       keep[i] = 0;
       ++leaving;
     }
-    if (leaving) keep_only(f, keep);
+    if (leaving) f.keep(keep);
     all_to_all();
     for (size_t k = 0; k < recvbuf.size(); k += kFields) unpack(&recvbuf[k], f);
   }
@@ -449,7 +425,7 @@ void MpiExchange::start(Domain& dm) {
   m.bisect(dm, &share, 1.0f, 0.0f);  // the ghosts are not wet yet
   std::vector<std::uint8_t> keep(f.size());
   for (size_t i = 0; i < f.size(); ++i) keep[i] = m.owner(f.x[i]) == m.rank;
-  keep_only(f, keep);
+  f.keep(keep);
   m.step_clock = MPI_Wtime();
 }
 
@@ -482,7 +458,7 @@ void MpiExchange::migrate(Domain& dm) {
   if (!f.copy.empty()) {
     std::vector<std::uint8_t> keep(f.size());
     for (size_t i = 0; i < f.size(); ++i) keep[i] = !f.copy[i];
-    keep_only(f, keep);
+    f.keep(keep);
   }
   m.send_leavers(f);
   const double now = MPI_Wtime();

@@ -138,6 +138,31 @@ void FluidParticles::swap_remove(size_t i) {
   if (!copy.empty()) remove_at(copy, i);
 }
 
+void FluidParticles::keep(const std::vector<std::uint8_t>& keep) {
+  const size_t n = size();
+  auto move = [&](auto& field, size_t to, size_t from) {
+    if (field.size() == n) field[to] = field[from];
+  };
+  size_t out = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    if (out != i) std::apply([&](auto... field) { (move(this->*field, out, i), ...); }, fields());
+    ++out;
+  }
+  copy.clear();
+  resize(out);
+}
+
+size_t FluidParticles::append_from(const FluidParticles& from, size_t i) {
+  const size_t k = size();
+  resize(k + 1);
+  auto take = [&](auto& to, const auto& source) {
+    if (to.size() == k + 1 && i < source.size()) to[k] = source[i];
+  };
+  std::apply([&](auto... field) { (take(this->*field, from.*field), ...); }, fields());
+  return k;
+}
+
 void FluidParticles::permute(const std::vector<std::uint32_t>& order, const ThreadPartition* partition) {
   const ThreadPartition equal_shares;
   const ThreadPartition& split = partition ? *partition : equal_shares;

@@ -12,6 +12,7 @@
 /// Each solver phase is a loop over an index range of one of these arrays that reads neighbours
 /// through a CellGrid, so a subdomain with halo particles or a GPU kernel can run it unchanged.
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "ladle/core/thread_partition.hpp"
@@ -59,6 +60,10 @@ struct FluidParticles {
   void shrink_to_fit();
   /// Removes particle i by moving the last one into its place.
   void swap_remove(size_t i);
+  /// Keeps the particles with keep[i] != 0, in their order (every field; `copy` is cleared).
+  void keep(const std::vector<std::uint8_t>& keep);
+  /// Appends particle i of `from` (every field this set keeps); returns its index here.
+  size_t append_from(const FluidParticles& from, size_t i);
   /// Reorders the fields the next step reads: new[k] = old[order[k]]. v, rho and p (which the
   /// predictor recomputes right after the sort) and strain (a rate, recomputed before use) are
   /// left stale. No allocation once the scratch has grown. With a partition, each thread
@@ -66,6 +71,13 @@ struct FluidParticles {
   void permute(const std::vector<std::uint32_t>& order, const ThreadPartition* partition = nullptr);
 
  private:
+  /// Every per-particle field but `copy` (those this set does not keep are empty).
+  static constexpr auto fields() {
+    using P = FluidParticles;
+    return std::tuple{&P::x,    &P::v, &P::v_half, &P::a,  &P::rho,      &P::rho_half,     &P::drho,
+                      &P::p,    &P::m, &P::strain, &P::id, &P::enthalpy, &P::enthalpy_rate};
+  }
+
   std::vector<Vec3> scratch_vec_;
   std::vector<Real> scratch_real_;
   std::vector<std::int64_t> scratch_id_;

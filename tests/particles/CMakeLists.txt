@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+ladle_test(particles SOURCES test_particle_store.cpp)
