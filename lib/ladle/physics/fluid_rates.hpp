@@ -277,7 +277,12 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       shares_cells[k] = sources[k].grid->same_cells(*first_grid);
     }
     const bool wall_shares_cells = first_grid && wall_grid && wall_grid->same_cells(*first_grid);
-    const bool walk_spans = !Periodic && first_grid && first_grid->periodic_axis() < 0;
+    // The stencil clipped to the support's ball in 3D only: in 2D it saves too few candidates
+    // (2.49 to 2.13 a real pair) for the spans' cost, and the whole stencil, one call site of
+    // the filter, ran the 2D benchmark 7 % faster (docs/performance.md). Periodic grids take
+    // the whole stencil too.
+    constexpr bool kClipToBall = D == 3 && !Periodic;
+    const bool walk_spans = kClipToBall && first_grid && first_grid->periodic_axis() < 0;
     // Each thread takes its contiguous share of the targets (the solver's other loops keep
     // the same split, so they read what this thread wrote) and reports its time, from which
     // the partition balances the next step. Each target's sums run in a fixed order whatever
@@ -334,7 +339,8 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
             count += (r2 < support2) & (r2 > 0.0) & (!s.active || s.active[j] != 0);
           }
         };
-        if (walk_spans && shares_cells[k]) s.grid->for_each_span_range(spans, filter);
+        if constexpr (!kClipToBall) s.grid->for_each_stencil_range_of(c, filter);
+        else if (walk_spans && shares_cells[k]) s.grid->for_each_span_range(spans, filter);
         else s.grid->for_each_ball_range_of(c, t.x[i], support, filter);
         // 2. Their fields, packed after those of the sources before.
         if (packed + count + kLanes > pk.capacity()) pk.reserve_pairs(packed + count + kLanes);
