@@ -512,8 +512,10 @@ void MpiExchange::gather_all(std::vector<Vec3>& points, std::vector<Real>& value
   for (auto* v : {&counts, &displ})
     for (int& c : *v) c *= 3;
   std::vector<Vec3> all_points(static_cast<size_t>(total));
-  MPI_Allgatherv(points.data()->data(), 3 * n, MPI_DOUBLE, all_points.data()->data(), counts.data(), displ.data(),
-                 MPI_DOUBLE, m.comm);
+  // (A rank without fluid has no first point to take data() of.)
+  auto doubles = [](std::vector<Vec3>& v) { return v.empty() ? nullptr : v.front().data(); };
+  MPI_Allgatherv(doubles(points), 3 * n, MPI_DOUBLE, doubles(all_points), counts.data(), displ.data(), MPI_DOUBLE,
+                 m.comm);
   points.swap(all_points);
   values.swap(all_values);
   impl_->reduce_s += MPI_Wtime() - t0;
