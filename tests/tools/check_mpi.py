@@ -147,7 +147,12 @@ def seed_fill(c, source_dir, work):
         c.problems.append("the seed fill's reference run trapped no air by 0.2 s: the air goes untested")
     for ranks in (2, 4):
         name = f"seed-{ranks}"
-        case = make_case(source_dir, work, "seed-high-speed.toml", name, replace)
+        # The decompositions by particle count, not by measured time: after the impact the fill
+        # is chaotic, and with time-driven decompositions the pores at the stop differed from
+        # one run of this test to the next (2026-12-22: one run of this test in six failed,
+        # its message not kept; with particle_count two runs print the same figures).
+        case = make_case(source_dir, work, "seed-high-speed.toml", name, replace,
+                         '\n[parallel]\nbalance = "particle_count"\n')
         shutil.copytree(os.path.join(work, "seed-plain", "mesh"), os.path.join(work, name, "mesh"))
         c.run(case, ranks)
         run = os.path.join(work, name, "run")
