@@ -166,7 +166,8 @@ class PhasedStepper final : public Stepper {
   // Several ranks: the fluid's masses with the halo copies' set to zero (a Shepard sum that
   // spans ranks adds each rank's own particles once), and the ghosts whose sums span ranks.
   std::vector<Real> own_mass_;
-  std::vector<std::uint8_t> own_;  ///< 1 for an own particle, 0 for a halo copy (the rates' targets)
+  /// 1 for an own particle, 0 for a halo copy: the rates' targets (set in ghosts(), before them)
+  std::vector<std::uint8_t> own_;
   DeferredGhosts deferred_ghosts_;
   std::uint64_t deferred_for_ = ~std::uint64_t(0);  ///< the decomposition deferred_ghosts_ is for
   std::uint64_t fixed_for_ = 0;  ///< the Domain's fixed_revision that the fixed grids are of

@@ -204,6 +204,14 @@ struct MpiExchange::Impl {
     return rank;
   }
 
+  /// Every rank's `n` in rank order, and where each rank's items start in the gathered whole.
+  void counts_of_all(int n, std::vector<int>& counts, std::vector<int>& displ) const {
+    counts.assign(size_t(size), 0);
+    displ.assign(size_t(size), 0);
+    check(MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm), "MPI_Allgather");
+    for (int q = 1; q < size; ++q) displ[size_t(q)] = displ[size_t(q) - 1] + counts[size_t(q) - 1];
+  }
+
   /// Sends send[q] to rank q (doubles), and fills recvbuf with what came, in rank order.
   void all_to_all() {
     scount.assign(size_t(size), 0);
@@ -299,35 +307,34 @@ struct MpiExchange::Impl {
   void partition_fixed(Domain& dm, const std::vector<RankBox>* old) {
     const GhostParticles& g = dm.ghosts;
     const WallParticles& w = dm.walls;
+    auto ghost_held = [&](const RankBox& b, size_t a) { return holds(b, g.x[a], g.detecting_point[a]); };
+    auto wall_held = [&](const RankBox& b, size_t k) { return holds(b, w.x[k]); };
     const RankBox& mine = boxes[size_t(rank)];
     std::vector<std::uint8_t> keep_ghost(g.size()), keep_wall(w.size());
-    for (size_t a = 0; a < g.size(); ++a) keep_ghost[a] = holds(mine, g.x[a], g.detecting_point[a]);
-    for (size_t k = 0; k < w.size(); ++k) keep_wall[k] = holds(mine, w.x[k]);
-    send.assign(size_t(size), {});
-    if (old) {
-      auto owned_before = [&](const Vec3& x) {
-        for (int q = 0; q < size; ++q)
-          if ((*old)[size_t(q)].contains(x, dim)) return q == rank;
-        return false;
-      };
-      for (size_t a = 0; a < g.size(); ++a) {
-        if (!owned_before(g.x[a])) continue;
-        for (int q = 0; q < size; ++q)
-          if (q != rank && holds(boxes[size_t(q)], g.x[a], g.detecting_point[a]) &&
-              !holds((*old)[size_t(q)], g.x[a], g.detecting_point[a]))
-            pack_ghost(g, a, send[size_t(q)]);
-      }
-      for (size_t k = 0; k < w.size(); ++k) {
-        if (!owned_before(w.x[k])) continue;
-        for (int q = 0; q < size; ++q)
-          if (q != rank && holds(boxes[size_t(q)], w.x[k]) && !holds((*old)[size_t(q)], w.x[k]))
-            pack_wall(w, k, send[size_t(q)]);
-      }
-    }
-    all_to_all();
+    for (size_t a = 0; a < g.size(); ++a) keep_ghost[a] = ghost_held(mine, a);
+    for (size_t k = 0; k < w.size(); ++k) keep_wall[k] = wall_held(mine, k);
     GhostParticles more_ghosts;
     WallParticles more_walls;
-    for (size_t k = 0; k < recvbuf.size();) k += size_t(unpack_fixed(&recvbuf[k], more_ghosts, more_walls));
+    if (old) {  // else every rank still holds the whole mold's: nothing travels
+      send.assign(size_t(size), {});
+      // Each fixed particle whose place this rank owned goes to every rank that reaches it now
+      // and did not before.
+      auto route = [&](const std::vector<Vec3>& place, auto&& reaches, auto&& pack) {
+        for (size_t k = 0; k < place.size(); ++k) {
+          int owner_before = -1;
+          for (int q = 0; q < size && owner_before < 0; ++q)
+            if ((*old)[size_t(q)].contains(place[k], dim)) owner_before = q;
+          if (owner_before != rank) continue;
+          for (int q = 0; q < size; ++q)
+            if (q != rank && reaches(boxes[size_t(q)], k) && !reaches((*old)[size_t(q)], k))
+              pack(k, send[size_t(q)]);
+        }
+      };
+      route(g.x, ghost_held, [&](size_t a, std::vector<double>& out) { pack_ghost(g, a, out); });
+      route(w.x, wall_held, [&](size_t k, std::vector<double>& out) { pack_wall(w, k, out); });
+      all_to_all();
+      for (size_t k = 0; k < recvbuf.size();) k += size_t(unpack_fixed(&recvbuf[k], more_ghosts, more_walls));
+    }
     dm.hold_fixed_particles(keep_ghost, keep_wall, more_ghosts, more_walls);
     fixed_partitioned = true;
     fixed_held = dm.ghosts.size() + dm.walls.size();
@@ -485,10 +492,9 @@ void MpiExchange::sum_in_place(std::vector<double>& values) const {
 void MpiExchange::union_all(std::vector<std::uint32_t>& ids) const {
   const Impl& m = *impl_;
   const double t0 = MPI_Wtime();
-  int n = int(ids.size());
-  std::vector<int> counts(size_t(m.size)), displ(size_t(m.size), 0);
-  check(MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, m.comm), "MPI_Allgather");
-  for (int q = 1; q < m.size; ++q) displ[size_t(q)] = displ[size_t(q) - 1] + counts[size_t(q) - 1];
+  const int n = int(ids.size());
+  std::vector<int> counts, displ;
+  m.counts_of_all(n, counts, displ);
   std::vector<std::uint32_t> all(size_t(displ.back() + counts.back()));
   check(MPI_Allgatherv(ids.data(), n, MPI_UINT32_T, all.data(), counts.data(), displ.data(), MPI_UINT32_T, m.comm),
         "MPI_Allgatherv");
@@ -502,10 +508,9 @@ void MpiExchange::union_all(std::vector<std::uint32_t>& ids) const {
 void MpiExchange::gather_all(std::vector<Vec3>& points, std::vector<Real>& values) const {
   const Impl& m = *impl_;
   const double t0 = MPI_Wtime();
-  int n = int(points.size());
-  std::vector<int> counts(size_t(m.size)), displ(size_t(m.size), 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, m.comm);
-  for (int q = 1; q < m.size; ++q) displ[size_t(q)] = displ[size_t(q) - 1] + counts[size_t(q) - 1];
+  const int n = int(points.size());
+  std::vector<int> counts, displ;
+  m.counts_of_all(n, counts, displ);
   const int total = displ.back() + counts.back();
   std::vector<Real> all_values(static_cast<size_t>(total));
   MPI_Allgatherv(values.data(), n, MPI_DOUBLE, all_values.data(), counts.data(), displ.data(), MPI_DOUBLE, m.comm);
