@@ -218,7 +218,24 @@ def still_start_prose(v):
                  "0.20 % of sqrt(gH) while damped, then speeds up again as the circulation comes back,",
                  "to a window maximum of 1.19 % and 1.04 % at the end (the same experiment; in 2D at CI",
                  "size it did not help, above)."]
-    text += ["The lattice stays the default; a still start is open."]
+    wend = [(k, v[k + "_relaxed_wendland"]) for k, _, _ in rows if k + "_relaxed_wendland" in v]
+    if wend:
+        ok = [k for k, r in wend if r["window_max_speed_ratio"] <= 0.005]
+        spans = {dim: [100 * r["window_max_speed_ratio"] for k, r in wend if k.startswith(f"still_water_{dim}d")]
+                 for dim in (2, 3)}
+        text += ["**The still start comes with the Wendland C2 kernel** (`kernel = \"wendland_c2\"`, `h_ratio = 1.4`,",
+                 "the relaxed packing; issue 16, 2026-12-25). The largest speed in the window: 2D "
+                 + (f"{min(spans[2]):.2f} to {max(spans[2]):.2f} %" if spans[2] else "n/a") + ", 3D "
+                 + (f"{min(spans[3]):.2f} to {max(spans[3]):.2f} %" if spans[3] else "n/a")
+                 + " (settled 1.2 s: at 0.6 s the 3D tank still rings from the start);",
+                 ("the 0.5 % target is met by every run" if len(ok) == len(wend) else
+                  "the 0.5 % target is met by " + ", ".join(k.replace("still_water_", "") for k in ok)) + ".",
+                 "The cubic spline's hops are a packing that rearranges under its own forces; Wendland C2 has",
+                 "no pairing instability (Dehnen & Aly 2012), and at h = 1.4 dx its packing holds. The",
+                 "kernel is an option: the seed paper's cubic spline at h = 1.3 dx stays the default, because",
+                 "every other figure of this page and docs/seed-reproduction.md is of it."]
+    else:
+        text += ["The lattice stays the default; a still start is open."]
     return text + [""]
 
 
@@ -345,8 +362,8 @@ def main():
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for dim in (2, 3):
         for wall in ("free_slip", "no_slip"):
-            for packing in ("lattice", "relaxed"):
-                k = f"still_water_{dim}d_{wall}" + ("_relaxed" if packing == "relaxed" else "")
+            for packing in ("lattice", "relaxed", "relaxed_wendland"):
+                k = f"still_water_{dim}d_{wall}" + ("" if packing == "lattice" else "_" + packing)
                 if k not in v:
                     continue
                 r = v[k]
@@ -354,8 +371,10 @@ def main():
                 still = r["window_max_speed_ratio"] <= 0.005
                 sink = (r["depth"] - r["settled_surface"]) / r["dx"]
                 relax = (f" ({r['relax_sweeps']} sweeps, {r['relax_seconds']:.1f} s)"
-                         if packing == "relaxed" and r.get("relax_sweeps") else "")
-                md.append(f"| {dim}D {wall} | {packing}{relax} | {r['dx']*1e3:g} mm | {r['depth']*1e3:g} mm | {abs(sink):.2f} dx {'below' if sink >= 0 else 'above'} | "
+                         if packing != "lattice" and r.get("relax_sweeps") else "")
+                label = ("relaxed, Wendland C2 at h = 1.4 dx, " + f"{r['t_end']:g} s" if packing == "relaxed_wendland"
+                         else packing)
+                md.append(f"| {dim}D {wall} | {label}{relax} | {r['dx']*1e3:g} mm | {r['depth']*1e3:g} mm | {abs(sink):.2f} dx {'below' if sink >= 0 else 'above'} | "
                           f"{100*r['worst_pressure_error']:.2f} % | {100*r['worst_pressure_error_fill_height']:.2f} % | "
                           f"{100*r['max_speed_ratio']:.3f} % | {100*r['window_max_speed_ratio']:.3f} % | "
                           f"{r['leaks']} | {verdict(ok)} | {verdict(still)} |")

@@ -16,6 +16,7 @@
 #include "ladle/geometry/mesher.hpp"
 #include "ladle/integrate/simulation.hpp"
 #include "ladle/kernels/cubic_spline.hpp"
+#include "ladle/kernels/wendland_c2.hpp"
 #include "ladle/thermal/enthalpy_curve.hpp"
 #include "support/box_case.hpp"
 
@@ -77,7 +78,8 @@ double interpolate(const Curve& c, double x) {
 
 /// The fluid's colour function sum m/rho W at q (brute force: the validation tanks are small),
 /// the wet/dry rule of ladle-post: 1 inside the fluid, 1/2 on a free surface.
-double colour_at(const FluidParticles& f, const CubicSpline& kernel, const Vec3& q) {
+template <class Kernel>
+double colour_at(const FluidParticles& f, const Kernel& kernel, const Vec3& q) {
   double colour = 0;
   for (size_t i = 0; i < f.size(); ++i) {
     const double r = (f.x[i] - q).norm();
@@ -122,6 +124,8 @@ void run(StillWater& w) {
   s.alpha = 0.05;
   s.initial_packing = w.packing;
   s.shifting = w.shifting;
+  s.kernel = w.kernel;
+  s.h = w.h_ratio * w.dx;
   if (std::getenv("LADLE_DELTA")) s.density_diffusion = std::atof(std::getenv("LADLE_DELTA"));
   box.support = 2 * s.h;
   open_top(s, box);
@@ -134,7 +138,13 @@ void run(StillWater& w) {
   // over the same window (colour 1/2 on verticals across the middle of the tank), because
   // the particles of a settled tank leave the initial square lattice for another packing and
   // the surface ends a few hundredths of dx off the fill height.
-  CubicSpline kernel(s.h, w.dimension);
+  // The surface is the colour's 1/2 with the run's own kernel.
+  const CubicSpline cubic(s.h, w.dimension);
+  const WendlandC2 wendland(s.h, w.dimension);
+  auto colour = [&](const FluidParticles& f, const Vec3& q) {
+    return w.kernel == KernelChoice::WendlandC2 ? colour_at(f, wendland, q) : colour_at(f, cubic, q);
+  };
+  const double support = 2.0 * s.h;
   struct Bin {
     double p = 0, z = 0;
     long n = 0;
@@ -156,9 +166,9 @@ void run(StillWater& w) {
       for (double fx : {0.3, 0.4, 0.5, 0.6, 0.7}) {
         const Vec3 base(fx * width, 0, w.dimension == 3 ? 0.5 * thick : 0.0);
         const double dz = 0.05 * w.dx;
-        double z = w.depth + kernel.support(), above = colour_at(f, kernel, base + Vec3(0, z, 0));
+        double z = w.depth + support, above = colour(f, base + Vec3(0, z, 0));
         while (z > 0) {
-          const double c = colour_at(f, kernel, base + Vec3(0, z - dz, 0));
+          const double c = colour(f, base + Vec3(0, z - dz, 0));
           if (c >= 0.5) {
             surface_sum += z - dz + dz * (c - 0.5) / (c - above);
             ++surface_samples;

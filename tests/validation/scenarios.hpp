@@ -28,6 +28,8 @@ struct StillWater {
   WallCondition wall = WallCondition::FreeSlip;
   InitialPacking packing = InitialPacking::Lattice;
   ShiftingChoice shifting = ShiftingChoice::None;
+  KernelChoice kernel = KernelChoice::CubicSpline;
+  double h_ratio = 1.3;  ///< h / dx
   // results
   Curve pressure_profile;       ///< x: height z (m), y: time-averaged p (Pa)
   Curve exact_profile;          ///< rho g (H - z), H the settled free surface

@@ -71,6 +71,46 @@ TEST_P(StillWaterTest, Tank3D) {
   EXPECT_EQ(w.leaks, 0u);
 }
 
+// Issue 16's still start: from the relaxed packing, at most 0.5 % of sqrt(g H) at every instant of
+// the window. The seed paper's cubic spline at h = 1.3 dx does not give it (above); the Wendland
+// C2 kernel at h = 1.4 dx does: 0.18 % (free slip) in 2D here, 0.33 % in 3D settled for 1.2 s
+// (2026-12-25; the cubic spline's relaxed 3D tank reaches 4.2 % by then).
+TEST_P(StillWaterTest, Tank2DStillStartWendland) {
+  StillWater w;
+  w.dimension = 2;
+  w.dx = 0.004;
+  w.t_end = 1.5;
+  w.wall = GetParam();
+  w.packing = InitialPacking::Relaxed;
+  w.kernel = KernelChoice::WendlandC2;
+  w.h_ratio = 1.4;
+  run(w);
+  print_figures(w);
+  EXPECT_GT(w.relaxed.particles, 0u);
+  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
+  EXPECT_LT(w.worst_pressure_error, 0.02);
+  EXPECT_LT(w.window_max_speed_ratio, 0.005);
+  EXPECT_EQ(w.leaks, 0u);
+}
+
+TEST(StillWater, Tank3DStillStartWendland) {
+  StillWater w;
+  w.dimension = 3;
+  w.dx = 0.005;
+  w.depth = 0.08;
+  w.t_end = 1.2;  // at 0.6 s the tank still rings from the start (0.69 % in the window)
+  w.packing = InitialPacking::Relaxed;
+  w.kernel = KernelChoice::WendlandC2;
+  w.h_ratio = 1.4;
+  run(w);
+  print_figures(w);
+  EXPECT_GT(w.relaxed.particles, 0u);
+  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
+  EXPECT_LT(w.worst_pressure_error, 0.02);
+  EXPECT_LT(w.window_max_speed_ratio, 0.005);
+  EXPECT_EQ(w.leaks, 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Walls, StillWaterTest, ::testing::Values(WallCondition::FreeSlip, WallCondition::NoSlip),
                          [](const auto& info) { return info.param == WallCondition::FreeSlip ? "FreeSlip" : "NoSlip"; });
 

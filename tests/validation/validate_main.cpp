@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
-// ladle-validate OUT_DIR REFDATA [--quick]: the full-resolution validation runs of
-// scripts/validate. Writes one CSV per curve and validation.json with the error figures.
+// ladle-validate OUT_DIR REFDATA [--quick] [--only FAMILY]: the full-resolution validation runs
+// of scripts/validate. Writes one CSV per curve and validation.json with the error figures.
+// --only runs one family of scenarios (still_water, dam_break, lobovsky, poiseuille, fluidity),
+// for a figure's rerun, into validation_FAMILY.json; scripts/validate runs them all.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,13 +37,30 @@ const char* wall_name(WallCondition w) { return w == WallCondition::FreeSlip ? "
 }  // namespace
 
 int main(int argc, char** argv) {
+  const char* usage = "usage: ladle-validate OUT_DIR REFDATA_DIR [--quick] [--only FAMILY]\n";
   if (argc < 3) {
-    std::fprintf(stderr, "usage: ladle-validate OUT_DIR REFDATA_DIR [--quick]\n");
+    std::fprintf(stderr, "%s", usage);
     return 2;
   }
   const std::filesystem::path out = argv[1];
   const std::string refdata = argv[2];
-  const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
+  bool quick = false;
+  std::string only;
+  const std::vector<std::string> families = {"still_water", "dam_break", "lobovsky", "poiseuille", "fluidity"};
+  for (int a = 3; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--quick") {
+      quick = true;
+    } else if (arg == "--only" && a + 1 < argc &&
+               std::find(families.begin(), families.end(), argv[a + 1]) != families.end()) {
+      only = argv[++a];
+    } else {
+      std::fprintf(stderr, "ladle-validate: bad argument '%s' (families: still_water, dam_break, lobovsky, "
+                   "poiseuille, fluidity)\n%s", arg.c_str(), usage);
+      return 2;
+    }
+  }
+  auto wanted = [&](const char* family) { return only.empty() || only == family; };
   try {
     pair_precision_from_environment();  // refused before an hour of runs, not in the first one
   } catch (const std::invalid_argument& e) {
@@ -50,21 +71,25 @@ int main(int argc, char** argv) {
   nlohmann::json j;
   for (WallCondition wall : {WallCondition::FreeSlip, WallCondition::NoSlip}) {
     const std::string wn = wall_name(wall);
-    // Variant 0: the defaults; 1: the relaxed packing; 2: particle shifting (2D free slip only).
+    // Variant 0: the defaults; 1: the relaxed packing; 2: particle shifting (2D free slip only);
+    // 3: the relaxed packing with the Wendland C2 kernel at h = 1.4 dx (issue 16's still start),
+    // in 3D settled for 1.2 s: at 0.6 s its tank still rings from the start.
     for (int dim : {2, 3})
-      for (int variant : {0, 1, 2}) {
+      for (int variant : {0, 1, 2, 3}) {
+        if (!wanted("still_water")) continue;
         if (variant == 2 && (dim != 2 || wall != WallCondition::FreeSlip)) continue;
-        const InitialPacking packing = variant == 1 ? InitialPacking::Relaxed : InitialPacking::Lattice;
+        const InitialPacking packing = variant == 1 || variant == 3 ? InitialPacking::Relaxed : InitialPacking::Lattice;
         StillWater w;
         w.dimension = dim;
         w.wall = wall;
         w.packing = packing;
         if (variant == 2) w.shifting = ShiftingChoice::Fickian;
+        if (variant == 3) w.kernel = KernelChoice::WendlandC2, w.h_ratio = 1.4;
         w.dx = dim == 2 ? (quick ? 0.004 : 0.002) : (quick ? 0.005 : 0.004);
         w.depth = dim == 2 ? 0.1 : 0.08;
-        w.t_end = dim == 2 ? 1.5 : 0.6;
+        w.t_end = dim == 2 ? 1.5 : variant == 3 ? 1.2 : 0.6;
         run(w);
-        const char* suffix = variant == 1 ? "_relaxed" : variant == 2 ? "_shifting" : "";
+        const char* suffix = variant == 1 ? "_relaxed" : variant == 2 ? "_shifting" : variant == 3 ? "_relaxed_wendland" : "";
         std::fprintf(stderr,
                      "still water %dD %s%s: surface %.5f m, worst pressure error %.4f (against the fill height %.4f), "
                      "max speed ratio %.5f (window %.5f), leaks %zu (%.0f s)\n",
@@ -72,7 +97,9 @@ int main(int argc, char** argv) {
                      w.worst_pressure_error_fill_height, w.max_speed_ratio, w.window_max_speed_ratio, w.leaks,
                      w.wall_seconds);
         std::string key = "still_water_" + std::to_string(dim) + "d_" + wn + suffix;
-        j[key] = {{"dx", w.dx}, {"depth", w.depth}, {"settled_surface", w.settled_surface},
+        j[key] = {{"dx", w.dx}, {"depth", w.depth}, {"t_end", w.t_end}, {"h_ratio", w.h_ratio},
+                  {"kernel", w.kernel == KernelChoice::WendlandC2 ? "wendland_c2" : "cubic_spline"},
+                  {"settled_surface", w.settled_surface},
                   {"worst_pressure_error", w.worst_pressure_error},
                   {"worst_pressure_error_fill_height", w.worst_pressure_error_fill_height},
                   {"max_speed_ratio", w.max_speed_ratio}, {"window_max_speed_ratio", w.window_max_speed_ratio},
@@ -83,7 +110,7 @@ int main(int argc, char** argv) {
       }
     for (int dim : {2, 3})
       for (bool shifting : {false, true}) {  // shifting: free slip only
-        if (shifting && wall != WallCondition::FreeSlip) continue;
+        if (!wanted("dam_break") || (shifting && wall != WallCondition::FreeSlip)) continue;
         DamBreak d;
         d.refdata = refdata;
         d.wall = wall;
@@ -107,7 +134,7 @@ int main(int argc, char** argv) {
         write_curves(out / (key + ".csv"), "T,Z_over_a", {&d.front});
       }
     for (bool fine : {false, true}) {  // the finer at H/100, free slip only (8.7 min here)
-      if (fine && wall != WallCondition::FreeSlip) continue;
+      if (!wanted("lobovsky") || (fine && wall != WallCondition::FreeSlip)) continue;
       const double dx = fine ? (quick ? 0.006 : 0.003) : (quick ? 0.01 : 0.005);
       Lobovsky l;
       l.refdata = refdata;
@@ -132,6 +159,7 @@ int main(int argc, char** argv) {
     }
   }
   for (ViscosityModel m : {ViscosityModel::StrainRate, ViscosityModel::Morris}) {
+    if (!wanted("poiseuille")) continue;
     Poiseuille p;
     p.model = m;
     p.dx = p.width / (quick ? 16 : 32);
@@ -145,6 +173,7 @@ int main(int argc, char** argv) {
   }
   // The head-fed fluidity channel at the case's dx (quick: twice it, the CI test's), three superheats.
   for (double superheat : {20.0, 40.0, 60.0}) {
+    if (!wanted("fluidity")) continue;
     Fluidity f;
     f.case_file = std::string(LADLE_SOURCE_DIR) + "/data/cases/validation/fluidity-2d.toml";
     f.superheat = superheat;
@@ -162,6 +191,7 @@ int main(int argc, char** argv) {
     write_curves(out / (key + ".csv"), "t_s,front_m", {&f.front});
   }
   j["quick"] = quick;
-  std::ofstream(out / "validation.json") << j.dump(2) << "\n";
+  // One family's rerun leaves the full run's figures, which scripts/validate's report reads, alone.
+  std::ofstream(out / (only.empty() ? "validation.json" : "validation_" + only + ".json")) << j.dump(2) << "\n";
   return 0;
 }
