@@ -147,7 +147,9 @@ std::vector<CaseKey> material_keys() {
        .bind = member<&CaseConfig::h_ratio>()},
       {.section = "particles", .name = "kernel", .type = T::Choice,
        .choices = {{"cubic_spline", long(KernelChoice::CubicSpline)}, {"wendland_c2", long(KernelChoice::WendlandC2)}},
-       .meaning = "smoothing kernel: `cubic_spline` (Eq. 3 of the seed paper) or `wendland_c2`",
+       .meaning = "smoothing kernel: `cubic_spline` (Eq. 3 of the seed paper) or `wendland_c2` (no pairing "
+                  "instability: at `h_ratio = 1.4`, with the relaxed packing, a still tank stays still; "
+                  "docs/validation.md section 1)",
        .bind = member<&CaseConfig::kernel>()},
       {.section = "fluid", .name = "material", .type = T::Choice, .choices = material_choices(),
        .meaning = "the metal (or water): it gives the defaults of `density`, `viscosity` and of every "
@@ -181,9 +183,11 @@ std::vector<CaseKey> material_keys() {
        .choices = {{"relaxed", long(InitialPacking::Relaxed)}, {"lattice", long(InitialPacking::Lattice)}},
        .meaning = "where the `[[fluid_block]]` particles start: `lattice` (the mesher's square lattice) or "
                   "`relaxed` (the lattice jittered, then shifted before the first step until the colour function's "
-                  "gradient vanishes; its cost is printed; `--resume` takes the packing from the checkpoint). It does not "
-                  "give a still start, and in 3D it is worse than the lattice (a still tank's speed grows with the "
-                  "disorder a start leaves): see docs/validation.md section 1",
+                  "gradient vanishes; its cost is printed; `--resume` takes the packing from the checkpoint). With the "
+                  "cubic spline it does not give a still start, and in 3D it is worse than the lattice (a still "
+                  "tank's speed grows with the disorder a start leaves); with `kernel = \"wendland_c2\"` and "
+                  "`h_ratio = 1.4` it does (a still tank's largest speed 0.1 to 0.3 % of sqrt(gH)): see "
+                  "docs/validation.md section 1",
        .bind = member<&CaseConfig::initial_packing>()},
       {.section = "wall", .name = "condition", .type = T::Choice,
        .choices = {{"free_slip", long(WallCondition::FreeSlip)}, {"no_slip", long(WallCondition::NoSlip)}},
