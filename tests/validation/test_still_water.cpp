@@ -21,94 +21,71 @@ void print_figures(const StillWater& w) {
               w.worst_pressure_error, w.worst_pressure_error_fill_height, w.max_speed_ratio, w.window_max_speed_ratio);
 }
 
+/// The CI-size tanks: 2D, dx = 4 mm, 1.5 s (the start's acoustic waves decay over about a
+/// second); 3D, dx = 5 mm, 80 mm deep, `t_end`.
+StillWater tank(int dimension, WallCondition wall, InitialPacking packing, double t_end) {
+  StillWater w;
+  w.dimension = dimension;
+  w.dx = dimension == 2 ? 0.004 : 0.005;
+  if (dimension == 3) w.depth = 0.08;
+  w.t_end = t_end;
+  w.wall = wall;
+  w.packing = packing;
+  return w;
+}
+
+/// Runs the tank and checks what every still tank must hold: the surface within a fifth of dx of
+/// the fill height, p within 2 %, the speed at the end (or, for the still start, at every instant
+/// of the window) under `speed_limit` of sqrt(g H), no leak.
+void expect_still(StillWater& w, double speed_limit, bool whole_window) {
+  run(w);
+  print_figures(w);
+  if (w.packing == InitialPacking::Relaxed) {
+    EXPECT_GT(w.relaxed.particles, 0u);
+  }
+  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
+  EXPECT_LT(w.worst_pressure_error, 0.02);
+  EXPECT_LT(whole_window ? w.window_max_speed_ratio : w.max_speed_ratio, speed_limit);
+  EXPECT_EQ(w.leaks, 0u);
+}
+
 TEST_P(StillWaterTest, Tank2D) {
-  StillWater w;
-  w.dimension = 2;
-  w.dx = 0.004;
-  w.t_end = 1.5;  // settling: the start's acoustic waves decay over about a second
-  w.wall = GetParam();
-  run(w);
-  print_figures(w);
-  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
-  EXPECT_LT(w.worst_pressure_error, 0.02);
-  EXPECT_LT(w.max_speed_ratio, 0.01);
-  EXPECT_EQ(w.leaks, 0u);
+  StillWater w = tank(2, GetParam(), InitialPacking::Lattice, 1.5);
+  expect_still(w, 0.01, false);
 }
 
-// The relaxed initial packing (integrate/relaxed_start.hpp) must hold the lattice's bounds; it
-// does not meet issue 16's stiller target of 0.5 % at every instant of the window
-// (docs/validation.md section 1), so that is printed, not asserted.
+// The relaxed initial packing (integrate/relaxed_start.hpp) must hold the lattice's bounds; with
+// the cubic spline it does not meet issue 16's stiller target of 0.5 % at every instant of the
+// window (docs/validation.md section 1), so that is printed, not asserted.
 TEST_P(StillWaterTest, Tank2DRelaxed) {
-  StillWater w;
-  w.dimension = 2;
-  w.dx = 0.004;
-  w.t_end = 1.5;
-  w.wall = GetParam();
-  w.packing = InitialPacking::Relaxed;
-  run(w);
-  print_figures(w);
-  EXPECT_GT(w.relaxed.particles, 0u);
-  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
-  EXPECT_LT(w.worst_pressure_error, 0.02);
-  EXPECT_LT(w.max_speed_ratio, 0.01);
-  EXPECT_EQ(w.leaks, 0u);
+  StillWater w = tank(2, GetParam(), InitialPacking::Relaxed, 1.5);
+  expect_still(w, 0.01, false);
 }
 
+// Against the settled surface the 3D tank is at 0.9 % here (against the fill height 2.1 % free
+// slip, 1.7 % no slip: the surface ends 0.05 dx above it at dx = 5 mm).
 TEST_P(StillWaterTest, Tank3D) {
-  StillWater w;
-  w.dimension = 3;
-  w.dx = 0.005;
-  w.depth = 0.08;
-  w.t_end = 0.6;
-  w.wall = GetParam();
-  run(w);
-  print_figures(w);
-  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
-  // Against the settled surface the 3D tank is at 0.9 % here (against the fill height 2.1 %
-  // free slip, 1.7 % no slip: the surface ends 0.05 dx above it at dx = 5 mm).
-  EXPECT_LT(w.worst_pressure_error, 0.02);
-  EXPECT_LT(w.max_speed_ratio, 0.01);
-  EXPECT_EQ(w.leaks, 0u);
+  StillWater w = tank(3, GetParam(), InitialPacking::Lattice, 0.6);
+  expect_still(w, 0.01, false);
 }
 
 // Issue 16's still start: from the relaxed packing, at most 0.5 % of sqrt(g H) at every instant of
 // the window. The seed paper's cubic spline at h = 1.3 dx does not give it (above); the Wendland
-// C2 kernel at h = 1.4 dx does: 0.18 % (free slip) in 2D here, 0.33 % in 3D settled for 1.2 s
-// (2026-12-25; the cubic spline's relaxed 3D tank reaches 4.2 % by then).
+// C2 kernel at h = 1.4 dx does: 0.18 / 0.14 % (free / no slip) in 2D here, 0.33 % in 3D settled
+// for 1.2 s (2026-12-25; the cubic spline's relaxed 3D tank reaches 4.2 % by then; at 0.6 s the
+// Wendland tank still rings from the start, 0.69 %).
 TEST_P(StillWaterTest, Tank2DStillStartWendland) {
-  StillWater w;
-  w.dimension = 2;
-  w.dx = 0.004;
-  w.t_end = 1.5;
-  w.wall = GetParam();
-  w.packing = InitialPacking::Relaxed;
+  StillWater w = tank(2, GetParam(), InitialPacking::Relaxed, 1.5);
   w.kernel = KernelChoice::WendlandC2;
   w.h_ratio = 1.4;
-  run(w);
-  print_figures(w);
-  EXPECT_GT(w.relaxed.particles, 0u);
-  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
-  EXPECT_LT(w.worst_pressure_error, 0.02);
-  EXPECT_LT(w.window_max_speed_ratio, 0.005);
-  EXPECT_EQ(w.leaks, 0u);
+  expect_still(w, 0.005, true);
 }
 
 TEST(StillWater, Tank3DStillStartWendland) {
-  StillWater w;
-  w.dimension = 3;
-  w.dx = 0.005;
-  w.depth = 0.08;
-  w.t_end = 1.2;  // at 0.6 s the tank still rings from the start (0.69 % in the window)
-  w.packing = InitialPacking::Relaxed;
+  StillWater w = tank(3, WallCondition::FreeSlip, InitialPacking::Relaxed, 1.2);
   w.kernel = KernelChoice::WendlandC2;
   w.h_ratio = 1.4;
-  run(w);
-  print_figures(w);
-  EXPECT_GT(w.relaxed.particles, 0u);
-  EXPECT_NEAR(w.settled_surface, w.depth, 0.2 * w.dx);
-  EXPECT_LT(w.worst_pressure_error, 0.02);
-  EXPECT_LT(w.window_max_speed_ratio, 0.005);
-  EXPECT_EQ(w.leaks, 0u);
+  expect_still(w, 0.005, true);
 }
 
 INSTANTIATE_TEST_SUITE_P(Walls, StillWaterTest, ::testing::Values(WallCondition::FreeSlip, WallCondition::NoSlip),
