@@ -3,6 +3,7 @@
 // the split that the solver's bubbles and ladle-post's pores share.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -127,4 +128,48 @@ TEST(Regions, BoxFiltersMatchTheirDefinition) {
               << d << "D at " << i << " " << j << " " << k;
         }
   }
+}
+
+// label_components numbers the face-connected components as a flood fill seeded at each
+// unlabelled cell in index order numbers them (the solver's bubbles and ladle-post's pores are
+// numbered so): checked against such a flood fill on random cells in 2D and 3D, where spirals and
+// U shapes join sets that met late.
+TEST(Regions, LabelsAreThoseOfAFloodFillInIndexOrder) {
+  std::uint32_t state = 12345;
+  auto coin = [&](double p) {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24) < p;
+  };
+  for (int d : {2, 3})
+    for (double p : {0.3, 0.5, 0.6}) {
+      const Vec3 hi = d == 2 ? Vec3(0.02, 0.015, 0) : Vec3(0.008, 0.006, 0.005);
+      const CavityMask m = box_cavity(Vec3(0, 0, 0), hi, kCell, d);
+      std::vector<std::uint8_t> select(size_t(m.n_cells()));
+      for (auto& s : select) s = coin(p);
+      int count = 0;
+      const std::vector<int> label = label_components(m, select, &count);
+      // The reference: a breadth-first flood fill from each unlabelled selected cell in index order.
+      std::vector<int> expect(select.size(), -1);
+      int next = 0;
+      for (Index seed = 0; seed < m.n_cells(); ++seed) {
+        if (!select[size_t(seed)] || expect[size_t(seed)] >= 0) continue;
+        std::vector<Index> queue = {seed};
+        expect[size_t(seed)] = next;
+        for (size_t q = 0; q < queue.size(); ++q) {
+          const auto [i, j, k] = m.ijk(queue[q]);
+          for (int a = 0; a < d; ++a)
+            for (int s : {-1, 1}) {
+              std::array<int, 3> n = {i, j, k};
+              n[size_t(a)] += s;
+              if (n[size_t(a)] < 0 || n[size_t(a)] >= m.cells[size_t(a)]) continue;
+              const Index c = m.index(n[0], n[1], n[2]);
+              if (select[size_t(c)] && expect[size_t(c)] < 0) expect[size_t(c)] = next, queue.push_back(c);
+            }
+        }
+        ++next;
+      }
+      EXPECT_EQ(count, next) << d << "D, p = " << p;
+      EXPECT_EQ(label, expect) << d << "D, p = " << p;
+      EXPECT_GT(next, 1);
+    }
 }

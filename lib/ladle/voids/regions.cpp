@@ -24,37 +24,56 @@ std::vector<std::uint8_t> open_cells(const CavityMask& mask, const std::vector<B
 }
 
 std::vector<int> label_components(const CavityMask& mask, const std::vector<std::uint8_t>& select, int* count) {
+  // Union-find in one pass over the cells in index order, each selected cell joined to its
+  // selected neighbours of lower index, a set's root always its lowest cell; then the roots
+  // numbered in index order. That is the order in which a flood fill seeded at each unlabelled
+  // cell in index order numbers them, at less than half its cost (0.80 to 0.35 ms a detection on the
+  // seed fill's 121 264 cells, 2026-12-25).
   const Index n = mask.n_cells();
   std::vector<int> label(size_t(n), -1);
-  struct Cell {
-    int i, j, k;
+  std::vector<int> parent(size_t(n), -1);
+  const int nx = mask.cells[0], ny = mask.cells[1];
+  const Index sy = nx, sz = Index(nx) * ny;
+  auto find = [&](int x) {
+    while (parent[size_t(x)] != x) {
+      parent[size_t(x)] = parent[size_t(parent[size_t(x)])];  // path halving
+      x = parent[size_t(x)];
+    }
+    return x;
   };
-  std::vector<Cell> stack;
-  int next = 0;
-  const int nx = mask.cells[0], ny = mask.cells[1], nz = mask.cells[2];
-  for (int k0 = 0; k0 < nz; ++k0)
-    for (int j0 = 0; j0 < ny; ++j0)
-      for (int i0 = 0; i0 < nx; ++i0) {
-        const Index seed = mask.index(i0, j0, k0);
-        if (!select[size_t(seed)] || label[size_t(seed)] >= 0) continue;
-        const int id = next++;
-        label[size_t(seed)] = id;
-        stack.push_back({i0, j0, k0});
-        while (!stack.empty()) {
-          const auto [i, j, k] = stack.back();
-          stack.pop_back();
-          auto visit = [&](int a, int b, int e) {
-            if (a < 0 || b < 0 || e < 0 || a >= nx || b >= ny || e >= nz) return;
-            const Index m = mask.index(a, b, e);
-            if (select[size_t(m)] && label[size_t(m)] < 0) {
-              label[size_t(m)] = id;
-              stack.push_back({a, b, e});
-            }
-          };
-          visit(i - 1, j, k), visit(i + 1, j, k), visit(i, j - 1, k), visit(i, j + 1, k);
-          if (nz > 1) visit(i, j, k - 1), visit(i, j, k + 1);
-        }
+  Index c = 0;
+  for (int k = 0; k < mask.cells[2]; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i, ++c) {
+        if (!select[size_t(c)]) continue;
+        int root = -1;
+        auto join = [&](Index q) {
+          if (!select[size_t(q)]) return;
+          const int r = find(int(q));
+          if (root < 0) root = r;
+          else if (r != root) {
+            const int lo = std::min(r, root), hi = std::max(r, root);
+            parent[size_t(hi)] = lo;
+            root = lo;
+          }
+        };
+        if (i > 0) join(c - 1);
+        if (j > 0) join(c - sy);
+        if (k > 0) join(c - sz);
+        parent[size_t(c)] = root < 0 ? int(c) : root;
       }
+  // A cell's parent is of lower index, so in index order its parent's root is known already.
+  int next = 0;
+  for (Index q = 0; q < n; ++q) {
+    const int p = parent[size_t(q)];
+    if (p < 0) continue;
+    if (p == int(q)) {
+      label[size_t(q)] = next++;
+      continue;
+    }
+    parent[size_t(q)] = parent[size_t(p)];
+    label[size_t(q)] = label[size_t(parent[size_t(q)])];
+  }
   if (count) *count = next;
   return label;
 }
