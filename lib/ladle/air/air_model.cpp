@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include <omp.h>
+
 #include "ladle/kernels/cubic_spline.hpp"
 #include "ladle/voids/regions.hpp"
 
@@ -184,11 +186,41 @@ void spread(const CavityMask& m, const std::vector<std::uint8_t>& edge, std::vec
   }
 }
 
-/// The cells where `value` != `unset`, in index order.
-std::vector<Index> set_cells(const std::vector<int>& value, int unset) {
+/// The cells where `value` != `unset` that have a neighbour spread() may enter (unset, and
+/// `may_enter`), in index order: the seeds of a spread. The other set cells would reach no cell
+/// in its first layer, nor later (a cell once set stays set), so the spread is the same from
+/// these alone; they are found in parallel, where the spread's first layer scanned every set cell
+/// serially (the bubbles' cells, most of them inside).
+template <class MayEnter>
+std::vector<Index> spread_seeds(const CavityMask& m, const std::vector<std::uint8_t>& edge,
+                                const std::vector<int>& value, int unset, MayEnter may_enter) {
+  const Index n = Index(value.size());
+  const Index stride[3] = {1, Index(m.cells[0]), Index(m.cells[0]) * m.cells[1]};
+  std::vector<std::vector<Index>> parts;
+#pragma omp parallel if (n > Index(kParallelStream))
+  {
+#pragma omp single
+    parts.resize(size_t(omp_get_num_threads()));
+    std::vector<Index>& mine = parts[size_t(omp_get_thread_num())];
+    // Static: each thread a contiguous range, in thread order, so the parts join in index order.
+#pragma omp for schedule(static)
+    for (Index c = 0; c < n; ++c) {
+      if (value[size_t(c)] == unset) continue;
+      bool open = false;
+      for (int a = 0; a < m.dimension && !open; ++a)
+        for (int s : {-1, 1}) {
+          if (edge[size_t(c)] & edge_bit(a, s)) continue;
+          const Index q = c + s * stride[a];
+          if (value[size_t(q)] == unset && may_enter(q)) {
+            open = true;
+            break;
+          }
+        }
+      if (open) mine.push_back(c);
+    }
+  }
   std::vector<Index> out;
-  for (size_t c = 0; c < value.size(); ++c)
-    if (value[c] != unset) out.push_back(Index(c));
+  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
   return out;
 }
 
@@ -211,11 +243,14 @@ void AirModel::build_fields(const std::vector<float>* colour) {
 #pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c)
     if (tags[size_t(c)] >= 0) owner[size_t(c)] = tags[size_t(c)];
-  spread(mask_, grid_edge_, set_cells(owner, -1), owner, depth, reach_, -1, [&](Index c) { return mask_.inside[size_t(c)] != 0; });
+  auto in_cavity = [&](Index c) { return mask_.inside[size_t(c)] != 0; };
+  spread(mask_, grid_edge_, spread_seeds(mask_, grid_edge_, owner, -1, in_cavity), owner, depth, reach_, -1, in_cavity);
   std::vector<std::uint8_t> in_band(size_t(n), 0);
 #pragma omp parallel for schedule(static) if (n > Index(kParallelStream))
   for (Index c = 0; c < n; ++c) in_band[size_t(c)] = owner[size_t(c)] >= 0;
-  spread(mask_, grid_edge_, set_cells(owner, -1), owner, depth, 2 * reach_ + 1, -1, [](Index) { return true; });
+  auto anywhere = [](Index) { return true; };
+  spread(mask_, grid_edge_, spread_seeds(mask_, grid_edge_, owner, -1, anywhere), owner, depth, 2 * reach_ + 1, -1,
+         anywhere);
   const Real vc = mask_.cell_volume();
   auto corrected = [&](Index c) {
     const float ref = reference_[size_t(c)];
