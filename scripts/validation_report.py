@@ -328,6 +328,8 @@ def main():
     os.makedirs(figs, exist_ok=True)
     v = json.load(open(os.path.join(out, "validation.json")))
     quick = bool(v.pop("quick", False))
+    # Scenarios that stopped (ladle-validate records the reason) leave their sections' rows out.
+    stopped = {k: v.pop(k)["error"] for k in list(v) if isinstance(v[k], dict) and "error" in v[k]}
     md = ["# Validation", "",
           "Written by `scripts/validate` from `ladle-validate` (tests/validation/scenarios.cpp); the same",
           "scenarios run at coarser resolution as GoogleTests in `scripts/test`. Reference data are the",
@@ -347,6 +349,9 @@ def main():
                "GoogleTests of `scripts/test` run the same scenarios at the coarser CI resolutions of `--quick`.", ""]
 
     md += [f"Sections 1 to 4: run on {run_date(out)} at commit {run_commit(out)}.", ""]
+    if stopped:
+        md += ["**Did not run through** (left out of the tables below; **FAIL**):", ""]
+        md += [f"- `{k}`: {why}" for k, why in sorted(stopped.items())] + [""]
 
     md += ["## 1. Still water in a tank", "",
            "Target: time-averaged pressure within 2 % of rho g (H - z) in every depth bin below the top 3 dx;",

@@ -92,6 +92,32 @@ TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesArea) {
   EXPECT_GT(push_on_fluid(sim).y(), 0) << "a bubble below p_atm pulls the water in";
 }
 
+TEST(AirModel, APullIsBoundedByTheLiquidsTensionFloor) {
+  // Eq. (A6): a bubble below p_atm pulls the water in at its gauge pressure, but never harder
+  // than the Tait floor lets the water itself pull (tension_limit x rho0 c0^2/7, 22.9 kPa here).
+  const double dx = 0.002, width = 0.1;
+  auto box = test::tank_2d(dx, Vec3(width, 0.1, 0), Vec3(0, 0, 0), Vec3(width, 0.05, 0));
+  SolverSettings s = tank_settings(dx, 40);
+  s.gravity = Vec3::Zero();
+  box.support = 2 * s.h;
+  const PointCloud mesh = test::make_box_particles(box);
+  const ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim(s, mesh, &cavity);
+  sim.step();
+  ASSERT_EQ(sim.air()->bubbles().size(), 1u);
+  const double p_atm = sim.air()->settings().atmospheric_pressure;
+  const double floor = s.tension_limit * s.rho0 * s.sound_speed * s.sound_speed / 7.0;
+  set_pressure(*sim.air(), 0, p_atm - 1e4);  // inside the floor: the whole gauge pressure
+  const double inside = push_on_fluid(sim).y();
+  EXPECT_NEAR(inside, 1e4 * width, 0.02 * 1e4 * width);
+  set_pressure(*sim.air(), 0, p_atm - 6e4);  // past it: the floor's
+  const double past = push_on_fluid(sim).y();
+  std::printf("pull at -60 kPa gauge %.6g N/m against the floor's %.6g N/m (%+.3f %%)\n", past, floor * width,
+              100 * (past / (floor * width) - 1));
+  EXPECT_NEAR(past, floor * width, 0.02 * floor * width);
+  EXPECT_NEAR(sim.air()->bubbles()[0].pressure, p_atm - 6e4, 1e-6 * p_atm) << "the air's own state is kept";
+}
+
 TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesAreaIn3D) {
   test::BoxCase box;
   box.dimension = 3;

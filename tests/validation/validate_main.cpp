@@ -55,8 +55,9 @@ int main(int argc, char** argv) {
                std::find(families.begin(), families.end(), argv[a + 1]) != families.end()) {
       only = argv[++a];
     } else {
-      std::fprintf(stderr, "ladle-validate: bad argument '%s' (families: still_water, dam_break, lobovsky, "
-                   "poiseuille, fluidity)\n%s", arg.c_str(), usage);
+      std::string names;
+      for (const std::string& f : families) names += (names.empty() ? "" : ", ") + f;
+      std::fprintf(stderr, "ladle-validate: bad argument '%s' (families: %s)\n%s", arg.c_str(), names.c_str(), usage);
       return 2;
     }
   }
@@ -69,6 +70,20 @@ int main(int argc, char** argv) {
   }
   std::filesystem::create_directories(out);
   nlohmann::json j;
+  // A scenario that stops (the instability guard, say) is recorded under its key with the
+  // reason, and the others still run; the exit status says that one did not run through.
+  bool all_ran = true;
+  auto ran = [&](const std::string& key, auto& scenario) {
+    try {
+      run(scenario);
+      return true;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ladle-validate: %s did not run through: %s\n", key.c_str(), e.what());
+      j[key] = {{"error", e.what()}};
+      all_ran = false;
+      return false;
+    }
+  };
   for (WallCondition wall : {WallCondition::FreeSlip, WallCondition::NoSlip}) {
     const std::string wn = wall_name(wall);
     // Variant 0: the defaults; 1: the relaxed packing; 2: particle shifting (2D free slip only);
@@ -88,15 +103,15 @@ int main(int argc, char** argv) {
         w.dx = dim == 2 ? (quick ? 0.004 : 0.002) : (quick ? 0.005 : 0.004);
         w.depth = dim == 2 ? 0.1 : 0.08;
         w.t_end = dim == 2 ? 1.5 : variant == 3 ? 1.2 : 0.6;
-        run(w);
         const char* suffix = variant == 1 ? "_relaxed" : variant == 2 ? "_shifting" : variant == 3 ? "_relaxed_wendland" : "";
+        const std::string key = "still_water_" + std::to_string(dim) + "d_" + wn + suffix;
+        if (!ran(key, w)) continue;
         std::fprintf(stderr,
                      "still water %dD %s%s: surface %.5f m, worst pressure error %.4f (against the fill height %.4f), "
                      "max speed ratio %.5f (window %.5f), leaks %zu (%.0f s)\n",
                      dim, wn.c_str(), suffix, w.settled_surface, w.worst_pressure_error,
                      w.worst_pressure_error_fill_height, w.max_speed_ratio, w.window_max_speed_ratio, w.leaks,
                      w.wall_seconds);
-        std::string key = "still_water_" + std::to_string(dim) + "d_" + wn + suffix;
         j[key] = {{"dx", w.dx}, {"depth", w.depth}, {"t_end", w.t_end}, {"h_ratio", w.h_ratio},
                   {"kernel", w.kernel == KernelChoice::WendlandC2 ? "wendland_c2" : "cubic_spline"},
                   {"settled_surface", w.settled_surface},
@@ -117,7 +132,8 @@ int main(int argc, char** argv) {
         d.dimension = dim;
         if (shifting) d.shifting = ShiftingChoice::Fickian;
         d.dx = d.a / (dim == 2 ? (quick ? 16 : 40) : (quick ? 8 : 16));
-        run(d);
+        const std::string key = "dam_break_" + std::to_string(dim) + "d_" + wn + (shifting ? "_shifting" : "");
+        if (!ran(key, d)) continue;
         std::fprintf(stderr,
                      "dam break %dD %s%s: RMS vs PySPH %.4f, vs Lethe %.4f; aligned at one event %.4f, %.4f; leaks %zu "
                      "(%.0f s)\n",
@@ -127,7 +143,6 @@ int main(int argc, char** argv) {
           return nlohmann::json{{"event_T", a.event_T}, {"event_z", a.event_z}, {"shift", a.shift}, {"rms", a.rms},
                                 {"slope", a.slope},     {"slope_experiment", a.slope_experiment}, {"reached", a.reached}};
         };
-        const std::string key = "dam_break_" + std::to_string(dim) + "d_" + wn + (shifting ? "_shifting" : "");
         j[key] = {{"dx", d.dx}, {"rms_pysph", d.rms_pysph}, {"rms_lethe", d.rms_lethe},
                   {"aligned_pysph", aligned(d.aligned_pysph)}, {"aligned_lethe", aligned(d.aligned_lethe)},
                   {"leaks", d.leaks}, {"steps", d.steps}, {"wall_seconds", d.wall_seconds}};
@@ -141,13 +156,13 @@ int main(int argc, char** argv) {
       l.wall = wall;
       l.dx = dx;
       l.t_star_end = 3.0;
-      run(l);
+      const std::string key = "lobovsky_" + wn + (fine ? "_fine" : "");
+      if (!ran(key, l)) continue;
       std::fprintf(stderr,
                    "Lobovsky %s dx %g mm: sensor 2 first peak %.3f at t* %.3f (centre point %.3f); experiment median "
                    "%.3f at %.3f, band [%.3f, %.3f]; sensors 1, 3: %.3f, %.3f (%.0f s)\n",
                    wn.c_str(), dx * 1e3, l.peak_pressure, l.peak_time, l.point_peak, l.ref_peak_median,
                    l.ref_peak_time, l.ref_band_low, l.ref_band_high, l.peak1, l.peak3, l.wall_seconds);
-      const std::string key = "lobovsky_" + wn + (fine ? "_fine" : "");
       j[key] = {{"dx", l.dx}, {"peak_pressure", l.peak_pressure}, {"peak_time", l.peak_time},
                 {"point_peak", l.point_peak}, {"sensor_diameter", l.sensor_diameter},
                 {"peak_sensor1", l.peak1}, {"peak_sensor3", l.peak3},
@@ -163,8 +178,8 @@ int main(int argc, char** argv) {
     Poiseuille p;
     p.model = m;
     p.dx = p.width / (quick ? 16 : 32);
-    run(p);
     const std::string mn = m == ViscosityModel::StrainRate ? "strain_rate" : "morris";
+    if (!ran("poiseuille_" + mn, p)) continue;
     std::fprintf(stderr, "Poiseuille (%s): steady L2 %.4f, start-up worst L2 %.4f (%.0f s)\n", mn.c_str(), p.l2_error,
                  p.startup_worst_l2, p.wall_seconds);
     j["poiseuille_" + mn] = {{"dx", p.dx}, {"l2_error", p.l2_error}, {"startup_worst_l2", p.startup_worst_l2},
@@ -178,13 +193,13 @@ int main(int argc, char** argv) {
     f.case_file = std::string(LADLE_SOURCE_DIR) + "/data/cases/validation/fluidity-2d.toml";
     f.superheat = superheat;
     f.dx_scale = quick ? 2.0 : 1.0;
-    run(f);
+    const std::string key = "fluidity_" + std::to_string(int(superheat)) + "K";
+    if (!ran(key, f)) continue;
     std::fprintf(stderr,
                  "fluidity %.0f K dx %g mm: flow length %.1f mm, stopped at %.3f s (%s), Flemings' t_f %.3f s, the "
                  "wall's bound %.3f s, held %.2f (%.0f s)\n",
                  superheat, f.dx * 1e3, f.length * 1e3, f.stop_time, f.stopped ? "still" : "moving at the end",
                  f.flemings_time, f.bound_time, f.held_share, f.wall_seconds);
-    const std::string key = "fluidity_" + std::to_string(int(superheat)) + "K";
     j[key] = {{"dx", f.dx}, {"superheat", superheat}, {"length", f.length}, {"stop_time", f.stop_time},
               {"flemings_time", f.flemings_time}, {"bound_time", f.bound_time}, {"stopped", f.stopped},
               {"held_share", f.held_share}, {"steps", f.steps}, {"wall_seconds", f.wall_seconds}};
@@ -193,5 +208,5 @@ int main(int argc, char** argv) {
   j["quick"] = quick;
   // One family's rerun leaves the full run's figures, which scripts/validate's report reads, alone.
   std::ofstream(out / (only.empty() ? "validation.json" : "validation_" + only + ".json")) << j.dump(2) << "\n";
-  return 0;
+  return all_ran ? 0 : 1;
 }

@@ -31,8 +31,10 @@ constexpr std::uint8_t edge_bit(int a, int s) { return std::uint8_t(1u << (2 * a
 
 }  // namespace
 
-AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness)
-    : settings_(settings), mask_(std::move(mask)), dx_(dx), h_(h), stiffness_(liquid_stiffness) {
+AirModel::AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness,
+                   Real liquid_tension)
+    : settings_(settings), mask_(std::move(mask)), dx_(dx), h_(h), stiffness_(liquid_stiffness),
+      tension_(liquid_tension) {
   reference_ = reference_colour(mask_, h_);
   const Index n = mask_.n_cells();
   // A vent with an area is an orifice: the air it touches stays a bubble, Eq. (A5); the others
@@ -557,7 +559,8 @@ void AirModel::update_bubbles() {
       bub.fresh = false;
     }
     bub.pressure = tracker_.pressure(bub.air_mass, bub.volume);
-    push_gauge_[b] = resolved_fraction(bub.volume) * (bub.pressure - p_atm);
+    // Eq. (A6): the pull is bounded by the liquid's own tension floor (physics/eos_tait.hpp).
+    push_gauge_[b] = resolved_fraction(bub.volume) * std::max(bub.pressure - p_atm, -tension_);
   }
 }
 

@@ -39,8 +39,14 @@
 /// which is also minus the gradient of the air's energy (dE = -(p_b - p_atm) dV_b) with V_b of
 /// Eq. (A2): the coupling conserves energy, and the force acts where the volume is measured.
 /// A bubble at p_atm exerts no force; over a flat surface of area A the force sums to
-/// (p_b - p_atm) A (tested); a droplet inside a bubble is pressed alike from every side. S_b and
-/// its gradient are computed at the cell centres at each detection and interpolated
+/// (p_b - p_atm) A (tested); a droplet inside a bubble is pressed alike from every side.
+/// A bubble below p_atm pulls, but never harder than the liquid's own tension floor lets it
+/// (physics/eos_tait.hpp: tension_limit x B): the push takes
+///   max(p_b - p_atm, -tension_limit B)                                           (A6)
+/// for p_b - p_atm. The liquid beside the bubble cannot hold a lower pressure, so a stronger
+/// pull threw the surface's particles into the bubble (the fluidity channel at dx = 1 mm,
+/// whose fragmented stream's pockets read 0.02 to 30 kPa absolute; docs/architecture.md).
+/// S_b and its gradient are computed at the cell centres at each detection and interpolated
 /// (multi-linear) at the particles. A bubble smaller than a kernel support (a disc or ball of
 /// radius 2h: 21 dx^2, 74 dx^3) stays at the atmosphere's state: the colour smears a surface
 /// over 2h on either side, so such a bubble has no dry core and its volume swings with each
@@ -71,6 +77,7 @@
 /// pressure passes half of the Tait stiffness B = rho0 c0^2 / 7 (the liquid then gives up 6 %
 /// of its volume), before the solver blows up.
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -92,7 +99,10 @@ class AirModel {
   /// `mask` is the cavity on its grid (cavity.vti); `dx`, `h` the particle spacing and the
   /// smoothing length; `liquid_stiffness` the Tait B (Pa). Not for periodic runs: the grid's
   /// border is open, and the labels do not wrap.
-  AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness);
+  /// `liquid_tension` the Tait floor's tension (Pa, tension_limit × B; infinity: none), which
+  /// bounds a bubble's pull on the metal.
+  AirModel(const AirSettings& settings, CavityMask mask, Real dx, Real h, Real liquid_stiffness,
+           Real liquid_tension = std::numeric_limits<Real>::infinity());
 
   const AirSettings& settings() const { return settings_; }
   /// Whether step `step` starts with a detection.
@@ -168,6 +178,7 @@ class AirModel {
   AirSettings settings_;
   CavityMask mask_;
   Real dx_, h_, stiffness_;
+  Real tension_;  ///< Pa: the liquid's tension floor, the largest pull of a bubble (Eq. A6)
   int reach_ = 1;                        ///< cells within the kernel support 2h
   Real inverse_spacing_ = 1;             ///< 1 / the cavity grid's spacing
   std::vector<float> reference_;         ///< colour of the full cavity (wall correction)

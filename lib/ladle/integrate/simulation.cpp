@@ -26,7 +26,8 @@ std::optional<AirModel> air_model(const SolverSettings& s, const ImageGrid* cavi
   // Periodic runs (validation channels) have no air: the labels do not wrap around the period.
   if (!s.air.enabled() || !cavity || s.periodic_axis >= 0) return std::nullopt;
   const Real tait_stiffness = s.rho0 * s.sound_speed * s.sound_speed / 7.0;  // B of Eq. (11)
-  return AirModel(s.air, cavity_mask_from_grid(*cavity, s.dimension, "cavity.vti"), s.dx, s.h, tait_stiffness);
+  return AirModel(s.air, cavity_mask_from_grid(*cavity, s.dimension, "cavity.vti"), s.dx, s.h, tait_stiffness,
+                  s.tension_limit * tait_stiffness);
 }
 }  // namespace
 

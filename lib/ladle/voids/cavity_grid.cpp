@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <omp.h>
@@ -35,6 +36,9 @@ CavityMask cavity_mask_from_grid(const ImageGrid& grid, int dimension, const std
     throw InputError(file, "cell field 'cavity'", "has the wrong size");
   if (dimension == 2 && grid.cells[2] != 1)
     throw InputError(file, "", "the case is 2D but the cavity grid has " + std::to_string(grid.cells[2]) + " cells along z");
+  if (grid.n_cells() > Index(std::numeric_limits<int>::max()))
+    throw InputError(file, "cavity grid", std::to_string(grid.n_cells()) +
+                     " cells, more than the void labels count (2^31 - 1): mesh with a larger dx");
   CavityMask m;
   m.origin = grid.origin;
   m.spacing = grid.spacing;

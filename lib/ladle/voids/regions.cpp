@@ -2,6 +2,9 @@
 #include "ladle/voids/regions.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace ladle {
 
@@ -30,6 +33,9 @@ std::vector<int> label_components(const CavityMask& mask, const std::vector<std:
   // cell in index order numbers them, at less than half its cost (0.80 to 0.35 ms a detection on the
   // seed fill's 121 264 cells, 2026-12-25).
   const Index n = mask.n_cells();
+  // Labels and parents are int (half the memory of Index); cavity_mask_from_grid refuses more.
+  if (n > Index(std::numeric_limits<int>::max()))
+    throw std::length_error("label_components: " + std::to_string(n) + " cells, more than an int label counts");
   std::vector<int> label(size_t(n), -1);
   std::vector<int> parent(size_t(n), -1);
   const int nx = mask.cells[0], ny = mask.cells[1];
