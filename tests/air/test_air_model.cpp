@@ -53,17 +53,31 @@ Vec3 push_on_fluid(Simulation& sim) {
   return total;
 }
 
+/// A 2D box 0.1 m wide, water in its lower half, no gravity, dx = 2 mm, c0 = 40 m/s.
+struct FlatSurface {
+  static constexpr double dx = 0.002, width = 0.1;
+  SolverSettings s = weightless(tank_settings(dx, 40));
+  test::BoxCase box = supported(test::tank_2d(dx, Vec3(width, 0.1, 0), Vec3(0, 0, 0), Vec3(width, 0.05, 0)), s);
+  PointCloud mesh = test::make_box_particles(box);
+  ImageGrid cavity = test::make_box_cavity(box);
+  Simulation sim{s, mesh, &cavity};
+
+  static SolverSettings weightless(SolverSettings s) {
+    s.gravity = Vec3::Zero();
+    return s;
+  }
+  static test::BoxCase supported(test::BoxCase b, const SolverSettings& s) {
+    b.support = 2 * s.h;
+    return b;
+  }
+};
+
 }  // namespace
 
 TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesArea) {
-  const double dx = 0.002, width = 0.1;
-  auto box = test::tank_2d(dx, Vec3(width, 0.1, 0), Vec3(0, 0, 0), Vec3(width, 0.05, 0));
-  SolverSettings s = tank_settings(dx, 40);
-  s.gravity = Vec3::Zero();
-  box.support = 2 * s.h;
-  const PointCloud mesh = test::make_box_particles(box);
-  const ImageGrid cavity = test::make_box_cavity(box);
-  Simulation sim(s, mesh, &cavity);
+  FlatSurface flat;
+  const double width = FlatSurface::width;
+  Simulation& sim = flat.sim;
   sim.step();  // detects the air above the water: one bubble, closed at p_atm
   ASSERT_NE(sim.air(), nullptr);
   ASSERT_EQ(sim.air()->bubbles().size(), 1u);
@@ -95,14 +109,10 @@ TEST(AirModel, PushOnAFlatSurfaceIsPressureTimesArea) {
 TEST(AirModel, APullIsBoundedByTheLiquidsTensionFloor) {
   // Eq. (A6): a bubble below p_atm pulls the water in at its gauge pressure, but never harder
   // than the Tait floor lets the water itself pull (tension_limit x rho0 c0^2/7, 22.9 kPa here).
-  const double dx = 0.002, width = 0.1;
-  auto box = test::tank_2d(dx, Vec3(width, 0.1, 0), Vec3(0, 0, 0), Vec3(width, 0.05, 0));
-  SolverSettings s = tank_settings(dx, 40);
-  s.gravity = Vec3::Zero();
-  box.support = 2 * s.h;
-  const PointCloud mesh = test::make_box_particles(box);
-  const ImageGrid cavity = test::make_box_cavity(box);
-  Simulation sim(s, mesh, &cavity);
+  FlatSurface flat;
+  const double width = FlatSurface::width;
+  const SolverSettings& s = flat.s;
+  Simulation& sim = flat.sim;
   sim.step();
   ASSERT_EQ(sim.air()->bubbles().size(), 1u);
   const double p_atm = sim.air()->settings().atmospheric_pressure;
