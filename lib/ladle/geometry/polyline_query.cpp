@@ -62,20 +62,28 @@ class PolylineQuery final : public SurfaceQuery {
     Real best = std::numeric_limits<Real>::max();
     Vec3 best_point = p;
     int max_ring = std::max({nx_, ny_, std::abs(ci) + nx_, std::abs(cj) + ny_});
+    auto search = [&](int i, int j) {
+      if (i < 0 || i >= nx_) return;
+      for (int s : buckets_[size_t(j) * nx_ + i]) {
+        Vec3 c = closest_on_segment(p, segments_[s].first, segments_[s].second);
+        Real d = (c - p).squaredNorm();
+        if (d < best) {
+          best = d;
+          best_point = c;
+        }
+      }
+    };
     for (int r = 0; r <= max_ring; ++r) {
+      // The ring's border only, row by row and along each row in turn: its top and bottom rows
+      // whole, the rows between at their two ends. (Walking the whole square and skipping its
+      // inside cost r^2 a ring: 60 s for the fluidity channel's cavity mask, far from its walls.)
       for (int j = cj - r; j <= cj + r; ++j) {
         if (j < 0 || j >= ny_) continue;
-        for (int i = ci - r; i <= ci + r; ++i) {
-          if (i < 0 || i >= nx_) continue;
-          if (std::abs(i - ci) != r && std::abs(j - cj) != r) continue;  // only the ring's border
-          for (int s : buckets_[size_t(j) * nx_ + i]) {
-            Vec3 c = closest_on_segment(p, segments_[s].first, segments_[s].second);
-            Real d = (c - p).squaredNorm();
-            if (d < best) {
-              best = d;
-              best_point = c;
-            }
-          }
+        if (std::abs(j - cj) == r) {
+          for (int i = ci - r; i <= ci + r; ++i) search(i, j);
+        } else {
+          search(ci - r, j);
+          if (r > 0) search(ci + r, j);
         }
       }
       // Every cell not yet searched lies at least r cells away from the query's cell.
