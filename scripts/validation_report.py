@@ -234,7 +234,8 @@ def still_start_prose(v):
                  "no pairing instability (Dehnen & Aly 2012), and at h = 1.4 dx its packing holds. The",
                  "kernel is an option: the seed paper's cubic spline at h = 1.3 dx stays the default, because",
                  "every other figure of this page and docs/seed-reproduction.md is of it, and the fluidity",
-                 "pour of section 8 stopped on the instability guard with Wendland C2 at 1.4 dx (2026-12-25)."]
+                 "pour at dx = 1 mm stops on the instability guard with Wendland C2 at 1.4 dx: the air's pull on",
+                 "the stream's fragments, which only no pull at all lets it survive (2026-12-25)."]
     else:
         text += ["The lattice stays the default; a still start is open."]
     return text + [""]

@@ -179,12 +179,13 @@ int main(int argc, char** argv) {
     p.model = m;
     p.dx = p.width / (quick ? 16 : 32);
     const std::string mn = m == ViscosityModel::StrainRate ? "strain_rate" : "morris";
-    if (!ran("poiseuille_" + mn, p)) continue;
+    const std::string key = "poiseuille_" + mn;
+    if (!ran(key, p)) continue;
     std::fprintf(stderr, "Poiseuille (%s): steady L2 %.4f, start-up worst L2 %.4f (%.0f s)\n", mn.c_str(), p.l2_error,
                  p.startup_worst_l2, p.wall_seconds);
-    j["poiseuille_" + mn] = {{"dx", p.dx}, {"l2_error", p.l2_error}, {"startup_worst_l2", p.startup_worst_l2},
+    j[key] = {{"dx", p.dx}, {"l2_error", p.l2_error}, {"startup_worst_l2", p.startup_worst_l2},
                              {"leaks", p.leaks}, {"steps", p.steps}, {"wall_seconds", p.wall_seconds}};
-    write_curves(out / ("poiseuille_" + mn + ".csv"), "y_m,u_sim,y_m,u_exact", {&p.profile, &p.exact});
+    write_curves(out / (key + ".csv"), "y_m,u_sim,y_m,u_exact", {&p.profile, &p.exact});
   }
   // The head-fed fluidity channel at the case's dx (quick: twice it, the CI test's), three superheats.
   for (double superheat : {20.0, 40.0, 60.0}) {

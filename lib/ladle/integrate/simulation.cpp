@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ladle/integrate/simulation.hpp"
 
+#include "ladle/physics/eos_tait.hpp"
+
 namespace ladle {
 
 std::optional<DistanceImage> distance_image(const ImageGrid* cavity) {
@@ -25,9 +27,9 @@ WallGuardGeometry guard_geometry(const Domain& dm) {
 std::optional<AirModel> air_model(const SolverSettings& s, const ImageGrid* cavity) {
   // Periodic runs (validation channels) have no air: the labels do not wrap around the period.
   if (!s.air.enabled() || !cavity || s.periodic_axis >= 0) return std::nullopt;
-  const Real tait_stiffness = s.rho0 * s.sound_speed * s.sound_speed / 7.0;  // B of Eq. (11)
-  return AirModel(s.air, cavity_mask_from_grid(*cavity, s.dimension, "cavity.vti"), s.dx, s.h, tait_stiffness,
-                  s.tension_limit * tait_stiffness);
+  const TaitEos eos(s.rho0, s.sound_speed, s.tension_limit);  // B = p0 of Eq. (11), and its floor
+  return AirModel(s.air, cavity_mask_from_grid(*cavity, s.dimension, "cavity.vti"), s.dx, s.h, eos.p0,
+                  -eos.min_pressure);
 }
 }  // namespace
 
