@@ -258,8 +258,9 @@ std::vector<CaseKey> solver_keys() {
       {.section = "solver", .name = "tension_limit", .type = T::NumberOrNone,
        .range = KeyRange{.lo = 0, .hi = kInf, .hi_open = true, .message = "must be a number >= 0 or \"none\""},
        .meaning = "the largest tension the fluid holds, as a fraction of p0 = ρ0 c²/7 (Eq. (11) is floored at "
-                  "−tension_limit · p0, and the density of Eq. (6) at the floor's: below it the liquid tears); "
-                  "`\"none\"` = both unbounded. See docs/architecture.md",
+                  "−tension_limit · p0, and the density of Eq. (6) at the floor's: below it the liquid tears; "
+                  "a bubble's pull on the metal is bounded by the same floor, Eq. (A6)); "
+                  "`\"none\"` = all three unbounded. See docs/architecture.md",
        .allowed_doc = "≥ 0 or `\"none\"`", .bind = member<&CaseConfig::tension_limit>()},
       {.section = "solver", .name = "stop_fill_fraction", .range = kUnitOpenClosed,
        .meaning = "stop when fluid volume / cavity volume reaches this",
