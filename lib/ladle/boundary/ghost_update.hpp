@@ -7,6 +7,8 @@
 /// v_A = -v_t - v_n (no slip; the paper's text prints the free-slip formula for both).
 /// With GhostPressure::Hydrostatic the ghost adds the hydrostatic head between A' and A,
 /// p_A = max(0, p_A' + rho_A' g . (x_A - x_A')), and takes the matching density from Eq. (11).
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -251,16 +253,39 @@ void update_ghosts(const Kernel& kernel, GhostParticles& g, size_t begin, size_t
   // 1. No fluid near A' (one lookup; most ghosts early in a fill): dry. The others are listed,
   // so that the Shepard sums, which are all the cost, are shared out evenly: the wet ghosts sit
   // together in the ghosts' cell order, and chunks of the whole range gave one thread most of them.
+  // The scan runs in parallel, each thread over its contiguous part, and the parts are joined
+  // in order: the list is the serial scan's (as a serial pass it was a third of the phase's
+  // time on two threads in 3D, docs/performance.md).
   std::vector<std::uint32_t> local;
   std::vector<std::uint32_t>& near = work ? *work : local;
   near.clear();
   // A cell list that does not match the ghosts (another grid, other ghosts) is not used.
   if (cells && cells->detecting_point.size() != g.size()) cells = nullptr;
-  for (size_t a = begin; a < end; ++a) {
-    const int c = cells ? cells->detecting_point[a] : fluid.grid->cell_of(g.detecting_point[a]);
-    if (deferred && deferred->unread[a]) set_ghost_dry(g, a, eos);
-    else if (fluid.grid->stencil_may_hold_particles_at(c)) near.push_back(static_cast<std::uint32_t>(a));
-    else if (slot_of(a) < 0) set_ghost_dry(g, a, eos);
+  auto scan = [&](size_t from, size_t to, std::vector<std::uint32_t>& out) {
+    for (size_t a = from; a < to; ++a) {
+      const int c = cells ? cells->detecting_point[a] : fluid.grid->cell_of(g.detecting_point[a]);
+      if (deferred && deferred->unread[a]) set_ghost_dry(g, a, eos);
+      else if (fluid.grid->stencil_may_hold_particles_at(c)) out.push_back(static_cast<std::uint32_t>(a));
+      else if (slot_of(a) < 0) set_ghost_dry(g, a, eos);
+    }
+  };
+  constexpr size_t kParallelScan = 16384;
+  if (end - begin < kParallelScan || omp_get_max_threads() == 1) {
+    scan(begin, end, near);
+  } else {
+    std::vector<std::vector<std::uint32_t>*> parts(static_cast<size_t>(omp_get_max_threads()), nullptr);
+    size_t team = 1;
+#pragma omp parallel
+    {
+      thread_local std::vector<std::uint32_t> part;  // kept from step to step
+      part.clear();
+      const size_t t = static_cast<size_t>(omp_get_thread_num()), n = static_cast<size_t>(omp_get_num_threads());
+      scan(begin + (end - begin) * t / n, begin + (end - begin) * (t + 1) / n, part);
+      parts[t] = &part;
+#pragma omp single
+      team = n;
+    }
+    for (size_t t = 0; t < team; ++t) near.insert(near.end(), parts[t]->begin(), parts[t]->end());
   }
   // 2. Shepard sums for the listed ghosts, in small dynamic chunks.
   const size_t n_near = near.size();

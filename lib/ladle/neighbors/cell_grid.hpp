@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "ladle/core/types.hpp"
@@ -210,42 +211,53 @@ class CellGrid {
   };
   /// The spans of for_each_ball_range_of (no periodic axis), computed once for every grid with
   /// the same cells (same_cells), whose ranges for_each_span_range then reads.
+  /// A cell is kept when its slab distance from p, less a thousandth of a cell of margin
+  /// against rounding, is within the ball: squared distances compared, so a target costs no
+  /// square root or floor per row (ball_spans was a sixth of the 3D rate loop's time with a
+  /// chord per row, issue 18). The margin never clips a cell that might hold a neighbour; a
+  /// cell kept in excess only adds candidates, which the caller's distance test drops.
   void ball_spans(const std::array<int, 3>& c, const Vec3& p, double radius, BallSpans& out) const {
+    const int R = reach_;  // a run-time reach: as a template constant the 3D step ran 6 % slower
     const RowSpan x = row_span(c[0]);
     const double r2 = radius * radius;
-    // A thousandth of a cell of margin against rounding: never clips a cell that might hold a
-    // neighbour, at a negligible cost in candidates.
     const double margin = 1e-3 * cell_size_;
-    auto slab_distance = [&](int i, int axis) {
+    // The distance from p to cell i's slab along `axis`; the border cells reach to infinity.
+    auto reduced2 = [&](int i, int axis) {
       const size_t ua = static_cast<size_t>(axis);
       const double lower = lo_[axis] + i * cell_size_, upper = lower + cell_size_;
       const double below = i == 0 ? 0.0 : lower - p[axis], above = i == dims_[ua] - 1 ? 0.0 : p[axis] - upper;
-      return std::max(0.0, std::max(below, above));
+      const double d = std::max(0.0, std::max(below, above) - margin);
+      return d * d;
     };
-    // The chord's cells, clamped as coords_of clamps (the border cells reach to infinity).
-    auto x_cell = [&](double at) { return std::clamp(int(std::floor((at - lo_[0]) * inv_cell_)), 0, dims_[0] - 1); };
-    out.count = 0;
-    const int r = reach_;
-    const int kz0 = dimension_ == 3 ? -r : 0, kz1 = dimension_ == 3 ? r : 0;
-    for (int dk = kz0; dk <= kz1; ++dk) {
-      const int k = c[2] + dk;
-      if (k < 0 || k >= dims_[2]) continue;
-      const double dz = dimension_ == 3 ? slab_distance(k, 2) : 0.0;
-      for (int dj = -r; dj <= r; ++dj) {
-        const int j = c[1] + dj;
-        if (j < 0 || j >= dims_[1]) continue;
-        const double dy = slab_distance(j, 1);
-        const double rest = r2 - dy * dy - dz * dz;
+    constexpr double kOutside = std::numeric_limits<double>::infinity();
+    std::array<double, 5> ex2, ey2, ez2;  // by offset + R
+    for (int m = -R; m <= R; ++m) {
+      const size_t q = static_cast<size_t>(m + R);
+      const int i = c[0] + m, j = c[1] + m, k = c[2] + m;
+      ex2[q] = i >= x.i0 && i <= x.i1 ? reduced2(i, 0) : kOutside;
+      ey2[q] = j >= 0 && j < dims_[1] ? reduced2(j, 1) : kOutside;
+      ez2[q] = dimension_ != 3 ? (m == 0 ? 0.0 : kOutside) : k >= 0 && k < dims_[2] ? reduced2(k, 2) : kOutside;
+    }
+    int count = 0;
+    for (int dk = -R; dk <= R; ++dk) {
+      const double dz2 = ez2[static_cast<size_t>(dk + R)];
+      if (dz2 > r2) continue;
+      int row = cell_index(0, c[1] - R, c[2] + dk);
+      for (int dj = -R; dj <= R; ++dj, row += dims_[0]) {
+        const double rest = r2 - dz2 - ey2[static_cast<size_t>(dj + R)];
         if (rest < 0.0) continue;
-        const double chord = std::sqrt(rest) + margin;
-        const int i0 = std::max(x.i0, x_cell(p[0] - chord));
-        const int i1 = std::min(x.i1, x_cell(p[0] + chord));
-        if (i0 > i1) continue;
-        const int row = cell_index(0, j, k);
-        out.span[static_cast<size_t>(out.count++)] = CellSpan{row + i0, row + i1};
+        // The distances grow away from p's cell, so the kept cells are one run around it.
+        int i0 = c[0], i1 = c[0];
+        for (int m = 1; m <= R; ++m) {
+          i0 -= ex2[static_cast<size_t>(R - m)] <= rest;
+          i1 += ex2[static_cast<size_t>(R + m)] <= rest;
+        }
+        out.span[static_cast<size_t>(count++)] = CellSpan{row + i0, row + i1};
       }
     }
+    out.count = count;
   }
+
   /// Calls f(begin, end) for the slots of the spans' cells, merged as for_each_stencil_range_of.
   template <class F>
   void for_each_span_range(const BallSpans& spans, F&& f) const {
