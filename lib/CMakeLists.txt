@@ -23,6 +23,8 @@ set(ladle_step_options -fno-math-errno -fno-trapping-math)
 if(LADLE_NATIVE)
   list(APPEND ladle_step_options -march=native)
 endif()
+# For the tests of the step's loops, which must run the code the step runs (tests/physics).
+set(LADLE_STEP_OPTIONS "${ladle_step_options}" PARENT_SCOPE)
 
 # ladle_module(NAME [SOURCES ...] [STEP_SOURCES ...] [DEPS module ...] [PRIVATE_LIBS ...])
 # STEP_SOURCES are compiled with the step's options above.

@@ -9,11 +9,13 @@
 #include <vector>
 
 #include "ladle/kernels/cubic_spline.hpp"
+#include "ladle/kernels/wendland_c2.hpp"
 #include "ladle/neighbors/cell_grid.hpp"
 #include "ladle/physics/artificial_viscosity.hpp"
 #include "ladle/physics/eos_tait.hpp"
 #include "ladle/physics/fluid_rates.hpp"
 #include "ladle/physics/lennard_jones.hpp"
+#include "ladle/physics/span_pairs_avx512.hpp"
 
 using namespace ladle;
 
@@ -284,6 +286,38 @@ void mixed_precision_error(bool still, double max_accel_error, double max_densit
               still ? "still water" : "splash", a_err, a_err / 9.81, drho_err * dt / 1000.0);
   EXPECT_LT(a_err, max_accel_error * 9.81);
   EXPECT_LT(drho_err * dt / 1000.0, max_density_change);
+}
+
+// The span pair loop's kernel gradients (AVX-512, eight distances at a time) are the kernels'
+// grad_factor to rounding, for both kernels, inside the support, at its edge and beyond it.
+// The loop itself is FusedLoopMatchesGeneralLoops3D's (the cubic spline): this test's binary is
+// built as the step is, so on an AVX-512 machine the 3D fused loop is the span loop.
+TEST(FluidRates, SpanPairKernelGradientsMatchTheKernels) {
+#if LADLE_SPAN_PAIRS_AVX512
+  std::printf("3D fused loop: the span pair loop (AVX-512)\n");
+  const double h = 0.013;
+  auto check = [&](const auto& kernel, const char* name) {
+    double worst = 0.0, scale = 0.0;
+    for (int k = 0; k < 300; ++k) {
+      alignas(64) double r[8], g[8];
+      for (int l = 0; l < 8; ++l) r[l] = (8 * k + l) * (2.2 * h / 2400.0);  // to 1.1 supports
+      _mm512_store_pd(g, kernel.grad_factor_x8(_mm512_load_pd(r)));
+      for (int l = 0; l < 8; ++l) {
+        const double want = kernel.grad_factor(r[l]);
+        scale = std::max(scale, std::abs(want));
+        worst = std::max(worst, std::abs(g[l] - want));
+        if (r[l] >= kernel.support()) {
+          ASSERT_EQ(g[l], 0.0) << name << " at r = " << r[l];
+        }
+      }
+    }
+    EXPECT_LT(worst, 1e-13 * scale) << name;
+  };
+  check(CubicSpline(h, 3), "cubic spline");
+  check(WendlandC2(h, 3), "Wendland C2");
+#else
+  GTEST_SKIP() << "built without AVX-512: the 3D fused loop packs its pairs";
+#endif
 }
 
 TEST(FluidRates, FusedLoopMatchesGeneralLoops2D) { fused_matches_general<2>(); }

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace ladle {
 
@@ -54,6 +57,19 @@ struct CubicSpline {
     const T outer = T(-0.5) * T(alpha) * ih * t * t / std::max(r, T(1e-30));
     return q < T(1) ? inner : outer;
   }
+#if defined(__AVX512F__)
+  /// grad_factor for eight distances, for the AVX-512 span pair loop
+  /// (physics/span_pairs_avx512.hpp). The zero-masked max and square root: GCC 12 reports the
+  /// unmasked forms' undefined start vector as maybe uninitialised.
+  __m512d grad_factor_x8(__m512d r) const {
+    const __m512d ih = _mm512_set1_pd(inv_h), a = _mm512_set1_pd(alpha), q = _mm512_mul_pd(r, ih);
+    const __m512d inner = a * ih * ih * (_mm512_set1_pd(-2.0) + _mm512_set1_pd(1.5) * q);
+    const __m512d t = _mm512_maskz_max_pd(__mmask8(0xFF), _mm512_set1_pd(2.0) - q, _mm512_setzero_pd());
+    const __m512d outer =
+        _mm512_set1_pd(-0.5) * a * ih * t * t / _mm512_maskz_max_pd(__mmask8(0xFF), r, _mm512_set1_pd(1e-30));
+    return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(q, _mm512_set1_pd(1.0), _CMP_LT_OQ), outer, inner);
+  }
+#endif
 };
 
 }  // namespace ladle

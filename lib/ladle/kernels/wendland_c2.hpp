@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace ladle {
 
@@ -37,6 +40,15 @@ struct WendlandC2 {
     const T t = std::max(T(1) - T(0.5) * r * ih, T(0));
     return T(-5) * T(alpha) * t * t * t * ih * ih;
   }
+#if defined(__AVX512F__)
+  /// grad_factor for eight distances, for the AVX-512 span pair loop (physics/span_pairs_avx512.hpp).
+  __m512d grad_factor_x8(__m512d r) const {
+    const __m512d ih = _mm512_set1_pd(inv_h);
+    const __m512d t =
+        _mm512_maskz_max_pd(__mmask8(0xFF), _mm512_set1_pd(1.0) - _mm512_set1_pd(0.5) * r * ih, _mm512_setzero_pd());
+    return _mm512_set1_pd(-5.0 * alpha) * t * t * t * ih * ih;
+  }
+#endif
 };
 
 }  // namespace ladle

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "ladle/physics/artificial_viscosity.hpp"
 #include "ladle/physics/heat_conduction.hpp"
 #include "ladle/physics/lennard_jones.hpp"
+#include "ladle/physics/span_pairs_avx512.hpp"
 
 namespace ladle {
 
@@ -283,6 +285,11 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
     // the whole stencil too.
     constexpr bool kClipToBall = D == 3 && !Periodic;
     const bool walk_spans = kClipToBall && first_grid && first_grid->periodic_axis() < 0;
+    constexpr bool kSpanPairs = kSpanPairsAvx512 && kClipToBall && std::is_same_v<P, double> && Heat == PairHeat::None;
+#if LADLE_SPAN_PAIRS_AVX512
+    [[maybe_unused]] const SpanPairConstants span_constants{support2, mp.eta2, mp.av.h, mp.av.alpha * mp.sound_speed, mp.av.beta,
+                                           mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0, {hyd0, hyd1, hyd2}};
+#endif
     // Each thread takes its contiguous share of the targets (the solver's other loops keep
     // the same split, so they read what this thread wrote) and reports its time, from which
     // the partition balances the next step. Each target's sums run in a fixed order whatever
@@ -318,6 +325,29 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
       // The ball's cell spans, once per target for every source that shares the first grid's
       // cells (no periodic axis: there the whole stencil is walked).
       if (walk_spans) first_grid->ball_spans(cell, t.x[i], support, spans);
+#if LADLE_SPAN_PAIRS_AVX512
+      // 3D, double, on AVX-512: the pair terms straight from the spans, with no filter and no
+      // packing (physics/span_pairs_avx512.hpp); the same neighbours, summed in other lanes.
+      if constexpr (kSpanPairs) {
+        const SpanPairTarget ti{{xi0, xi1, xi2}, {vi0, vi1, vi2}, rhoi, inv_rhoi, pi_r2};
+        SpanPairSums sums;
+        for (size_t k = 0; k < NS; ++k) {
+          const SphSource& s = sources[k];
+          if (s.empty()) continue;
+          const std::array<int, 3> c = shares_cells[k] ? cell : s.grid->coords_of(t.x[i]);
+          if (!s.grid->stencil_may_hold_particles_at(shares_cells[k] ? cell_index : s.grid->cell_index(c))) continue;
+          auto add = [&](std::uint32_t b, std::uint32_t e) { add_span_pairs(kernel, ti, span_constants, s, b, e, sums); };
+          if (walk_spans && shares_cells[k]) s.grid->for_each_span_range(spans, add);
+          else s.grid->for_each_ball_range_of(c, t.x[i], support, add);
+        }
+        drho = lane_sum(sums.drho);
+        diffuse = lane_sum(sums.diffuse);
+        acc0 = lane_sum(sums.acc0);
+        acc1 = lane_sum(sums.acc1);
+        acc2 = lane_sum(sums.acc2);
+      } else
+#endif
+      {
       for (size_t k = 0; k < NS; ++k) {
         const SphSource& s = sources[k];
         if (s.empty()) continue;
@@ -473,6 +503,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
         acc1 += double(vacc1);
         acc2 += double(vacc2);
         dh += double(vdh);
+      }
       }
       const std::array<int, 3> wall_cell = wall_shares_cells ? cell : wall_grid ? wall_grid->coords_of(t.x[i]) : cell;
       if (wall_grid && !wall_grid->order().empty() &&
