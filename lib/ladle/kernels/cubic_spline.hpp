@@ -59,8 +59,8 @@ struct CubicSpline {
   }
 #if defined(__AVX512F__)
   /// grad_factor for eight distances, for the AVX-512 span pair loop
-  /// (physics/span_pairs_avx512.hpp). The zero-masked max and square root: GCC 12 reports the
-  /// unmasked forms' undefined start vector as maybe uninitialised.
+  /// (physics/span_pairs_avx512.hpp). The zero-masked max: GCC 12 reports the unmasked form's
+  /// undefined start vector as maybe uninitialised.
   __m512d grad_factor_x8(__m512d r) const {
     const __m512d ih = _mm512_set1_pd(inv_h), a = _mm512_set1_pd(alpha), q = _mm512_mul_pd(r, ih);
     const __m512d inner = a * ih * ih * (_mm512_set1_pd(-2.0) + _mm512_set1_pd(1.5) * q);

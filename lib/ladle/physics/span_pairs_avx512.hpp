@@ -10,7 +10,7 @@
 /// lane carries m_j = 0, so it adds nothing, as the packed loop's padding pairs do.
 /// The packed loop spent about 8 ns a real pair filtering and packing against 1.4 ns of pair
 /// terms; this one computes the terms for every candidate (2.49 a real pair in 3d-1.73) and
-/// ran the 3D benchmark's step 1.2 times faster (docs/performance.md). The neighbours are the
+/// ran the 3D benchmark's step 1.36 times faster than the packed loop (docs/performance.md). The neighbours are the
 /// same; the lanes sum them in another order than the packed loop's, so results agree to
 /// rounding (tests/physics: FluidRates.FusedLoopMatchesGeneralLoops3D), and a target's sums
 /// still do not depend on the thread count.
