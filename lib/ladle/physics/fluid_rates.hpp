@@ -285,7 +285,7 @@ void fused_rates(const Kernel& kernel, const SphTargets& t, size_t begin, size_t
     // the whole stencil too.
     constexpr bool kClipToBall = D == 3 && !Periodic;
     const bool walk_spans = kClipToBall && first_grid && first_grid->periodic_axis() < 0;
-    constexpr bool kSpanPairs = kSpanPairsAvx512 && kClipToBall && std::is_same_v<P, double> && Heat == PairHeat::None;
+    [[maybe_unused]] constexpr bool kSpanPairs = kSpanPairsAvx512 && kClipToBall && std::is_same_v<P, double> && Heat == PairHeat::None;
 #if LADLE_SPAN_PAIRS_AVX512
     [[maybe_unused]] const SpanPairConstants span_constants{support2, mp.eta2, mp.av.h, mp.av.alpha * mp.sound_speed, mp.av.beta,
                                            mp.viscosity > 0 ? 2.0 * mp.viscosity : 0.0, {hyd0, hyd1, hyd2}};
