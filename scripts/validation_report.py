@@ -31,6 +31,19 @@ def kept_sections(path, written):
     return kept
 
 
+def in_section_order(md):
+    """The lines with the numbered sections ("## 8. ...") in the order of their numbers, and
+    what precedes the first of them in front: a section kept by hand (e.g. section 10) takes
+    its number's place among those this script writes."""
+    head, sections = [], []
+    for line in md:
+        if line.startswith("## ") and line[3:4].isdigit():
+            sections.append((int(line[3:].split(".")[0]), []))
+        (sections[-1][1] if sections else head).append(line)
+    sections.sort(key=lambda s: s[0])  # stable: one number's parts keep their order
+    return head + [line for _, lines in sections for line in lines]
+
+
 def fluidity_section(v):
     """Section 9: the head-fed fluidity channel (issue 20) at the case's dx, against Flemings."""
     keys = sorted((k for k in v if k.startswith("fluidity_")), key=lambda k: v[k]["superheat"])
@@ -592,7 +605,7 @@ def main():
     md += shifting_section(v, to_ms)
     fluidity = fluidity_section(v)
     md += kept_sections(os.path.join(docs, "validation.md"), md + fluidity)
-    md += fluidity
+    md = in_section_order(md + fluidity)
 
     md += ["## Cost", "", "| run | steps | wall time |", "|---|---|---|"]
     for k in sorted(v):

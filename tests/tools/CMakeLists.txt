@@ -14,6 +14,13 @@ if(TARGET ladle-mesh AND TARGET ladle-solve)
                    $<TARGET_FILE:ladle-solve> ${CMAKE_SOURCE_DIR})
   set_tests_properties(resume_after_kill PROPERTIES LABELS tools TIMEOUT 300)
 endif()
+# precision_warning: ladle-solve warns that pair_precision = "mixed" has not passed its gate (issue 18).
+if(TARGET ladle-mesh AND TARGET ladle-solve)
+  add_test(NAME precision_warning
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_precision_warning.py $<TARGET_FILE:ladle-mesh>
+                   $<TARGET_FILE:ladle-solve> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(precision_warning PROPERTIES LABELS tools TIMEOUT 120)
+endif()
 # layering: includes between modules follow each module's DEPS (lib/CMakeLists.txt).
 add_test(NAME layering
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${CMAKE_SOURCE_DIR}/lib
@@ -35,3 +42,8 @@ if(LADLE_MPI AND TARGET ladle-mesh AND TARGET ladle-solve)
                    $<TARGET_FILE:ladle-solve> ${CMAKE_SOURCE_DIR} --ranks 2 ${LADLE_MPIEXEC})
   set_tests_properties(resume_after_kill_2_ranks PROPERTIES LABELS "tools;mpi" TIMEOUT 600)
 endif()
+# validation_compare: the figure-by-figure gate of scripts/validation_compare.py (issue 18).
+add_test(NAME validation_compare
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_validation_compare.py
+                 ${CMAKE_SOURCE_DIR}/scripts/validation_compare.py)
+set_tests_properties(validation_compare PROPERTIES LABELS tools TIMEOUT 60)

@@ -502,6 +502,8 @@ void run(Fluidity& r) {
   MeshResult mesh = build_mesh(c);
   SolverSettings settings = SolverSettings::from_case(c);
   if (r.heat_interval >= 0) settings.thermal.heat_interval = r.heat_interval;
+  // The precision gate covers the pours too (they read their case file, not base_settings).
+  if (const auto precision = pair_precision_from_environment()) settings.pair_precision = *precision;
   Simulation sim(settings, mesh.particles, &mesh.cavity);
   const EnthalpyCurve& curve = *sim.domain().enthalpy_curve;
   const double half_thickness = 0.004;  // m: data/molds/fluidity_channel.stl, y [0, 8] mm

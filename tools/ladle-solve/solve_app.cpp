@@ -155,6 +155,7 @@ class SolveRun {
   void report_relaxed_start() const;
   void warn_vents_outside_mold() const;
   void warn_cold_pour() const;
+  void warn_mixed_precision() const;
   void remove_stale_temporaries() const;
   void resume_from_checkpoint();
   void start_fresh();
@@ -302,6 +303,17 @@ void SolveRun::warn_cold_pour() const {
                  "ladle-solve: warning: %s: [thermal] the pour temperature %.1f °C is below the liquidus %.1f °C: the "
                  "metal enters partly solid\n",
                  config_.case_file.c_str(), coldest - 273.15, t.liquidus - 273.15);
+}
+
+// The mixed-precision pair terms are an option whose validation gate is not passed (issue 18):
+// say so even with --quiet, as for the sound speed, since a run may stop on the guard.
+void SolveRun::warn_mixed_precision() const {
+  if (config_.pair_precision != PairPrecision::Mixed || !root()) return;
+  std::fprintf(stderr,
+               "ladle-solve: warning: %s: [solver] pair_precision = \"mixed\" is experimental: it has not passed its "
+               "validation gate (2 of 7 draws of the seed fill stopped on the instability guard, none of 13 in "
+               "double; docs/seed-reproduction.md)\n",
+               config_.case_file.c_str());
 }
 
 // Temporaries of a run that was killed while writing (the atomic writes' <name>.tmp.<pid>).
@@ -589,6 +601,7 @@ RunResult SolveRun::run() {
   warn_sound_speed();
   warn_vents_outside_mold();
   warn_cold_pour();
+  warn_mixed_precision();
   report_relaxed_start();
   // Rank 0 clears what a killed run left; the others wait for it (a reduction), so that no
   // rank's fresh temporary is taken for a stale one.
