@@ -9,7 +9,8 @@ candidate's values and how far it moved, then one verdict line. Figures that are
 speeds over sqrt(gH), RMS, held shares) move in percentage points; the others (surfaces, peak
 pressures in rho g H, lengths, times) move as a share of the reference's value, in per cent.
 Exit 0 when every share moves by less than P points (0.1, the issue's gate), 1 when one does
-not, 2 on bad input. A scenario present in one file only is listed and fails the gate.
+not, 2 on bad input. A scenario present in one file only, or one that did not run through in one run only, is listed
+and fails the gate.
 """
 import argparse
 import json
@@ -62,6 +63,12 @@ def compare(a, b, points):
         if scenario not in a or scenario not in b:
             rows.append((scenario, "(only in one run)", "", "", "", "", False))
             passed = False
+            continue
+        stopped = [label for label, run in (("reference", a), ("candidate", b)) if "error" in run[scenario]]
+        if stopped:  # a scenario that did not run through has no figures: a difference in itself
+            both = len(stopped) == 2
+            rows.append((scenario, f"(did not run through: {' and '.join(stopped)})", "", "", "", "", both))
+            passed &= both
             continue
         fa, fb = figures(a[scenario]), figures(b[scenario])
         for key in sorted(set(fa) & set(fb)):

@@ -57,6 +57,9 @@ expect("a leak", leak, 1)
 missing = copy.deepcopy(reference)
 del missing["dam_break_2d_no_slip"]
 expect("a scenario missing", missing, 1, needle="only in one run")
+stopped = copy.deepcopy(reference)
+stopped["dam_break_2d_no_slip"] = {"error": "instability at step 9"}
+expect("a scenario that stopped", stopped, 1, needle="did not run through: candidate")
 expect("broken JSON", "{not json", 2, needle="b.json")
 if failures:
     print("\n".join(failures))

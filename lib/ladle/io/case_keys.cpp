@@ -254,8 +254,9 @@ std::vector<CaseKey> solver_keys() {
                   "terms from differences taken in double; sums, positions and time in double; 7 to 8 % faster than "
                   "`double` in 3D and 3 to 8 % in 2D on AVX2, docs/performance.md). `mixed` has not passed its "
                   "validation gate: two of seven draws of the seed fill stopped on the instability guard "
-                  "(docs/seed-reproduction.md), and ladle-solve warns. On AVX-512, 3D `double` runs the span pair "
-                  "loop and is the faster. The strain-rate viscosity's loops are always double",
+                  "(docs/seed-reproduction.md), and ladle-solve warns. On AVX-512 `mixed` is the slower, by 13 to 15 % "
+                  "in 2D and 26 % in 3D (the 3D `double` loop is the span pair loop). The strain-rate viscosity's "
+                  "loops are always double",
        .bind = member<&CaseConfig::pair_precision>()},
       {.section = "solver", .name = "tension_limit", .type = T::NumberOrNone,
        .range = KeyRange{.lo = 0, .hi = kInf, .hi_open = true, .message = "must be a number >= 0 or \"none\""},
