@@ -61,7 +61,9 @@ def fluidity_section(v):
         md.append(f"| {r['superheat']:.0f} K | {r['dx']*1e3:g} mm | {r['length']*1e3:.0f} mm | {r['stop_time']:.2f} s | "
                   f"{r['flemings_time']:.3f} s | {100*(r['stop_time']/r['flemings_time']-1):+.0f} % | "
                   f"{r['bound_time']:.3f} s | {100*r['held_share']:.0f} % | {'yes' if r['stopped'] else '**no**'} |")
-    md.append("")
+    md += ["", "One path of a chaotic pour, not a figure to quote from one run: the same solver built for AVX2",
+           "(only its sums' order differs) gave 531, 569 and 613 mm on 2026-12-25 (section 11). A pour",
+           "that stops on the guard is listed at the top and left out of the table.", ""]
     return md
 
 
