@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """scripts/validation_compare.py: the gate passes a run against itself and a move under the
-limit, and fails a share moved past it, a new leak, a missing scenario and broken input (2)."""
+limit, and fails a share moved past it, a new leak, a missing scenario, a scenario that stopped
+in one run only, and broken input (2)."""
 import copy
 import json
 import os
